@@ -1,0 +1,16 @@
+"""navrl: the agents of "Learning to Navigate in Complex Environments" on MuJoCo and TorchRL.
+
+Importing navrl chooses headless EGL rendering when ``MUJOCO_GL`` is unset: MuJoCo
+reads the variable once, when it is first imported, and these machines have no
+display. Set ``MUJOCO_GL`` yourself (``osmesa``, ``glfw``) to choose otherwise.
+"""
+
+import os as _os
+
+_os.environ.setdefault("MUJOCO_GL", "egl")
+
+from navrl import keys  # noqa: E402
+from navrl.envs import make_env  # noqa: E402
+
+__version__ = "0.1.0"
+__all__ = ["keys", "make_env"]

@@ -1,0 +1,350 @@
+"""``MazeEnv``: a MuJoCo maze as a TorchRL environment (SPEC section 2).
+
+One agent step applies an action for ``action_repeat`` env steps of the 60 Hz clock,
+then renders the first-person view, casts the 4 x 16 depth rays and computes every
+label. Goal: +10 and a respawn at a random spawn square with a random heading. Fruit:
+collected once, vanishing when eaten. Episodes end only by truncation.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+import torch
+from tensordict import TensorDict, TensorDictBase
+from torchrl.data import Bounded, Categorical, Composite, Unbounded
+from torchrl.envs import EnvBase
+
+from navrl import keys
+from navrl.envs.actions import ACTIONS, NUM_ACTIONS
+from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
+from navrl.envs.layout import Layout
+from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, Dynamics, build_mjcf
+
+FRUIT_REWARD = {"apple": 1.0, "strawberry": 2.0, "lemon": -1.0, "melon": 10.0}
+GOAL_REWARD = 10.0
+GOAL_RADIUS = 0.45  # squares, agent centre to goal centre
+FRUIT_RADIUS = 0.4
+_HIDDEN_Z = -10.0
+
+
+@dataclasses.dataclass(frozen=True)
+class MazeConfig:
+    """Everything that defines a maze task besides its layout.
+
+    Args:
+        width, height: pixels of the first-person view.
+        action_repeat: env steps (60 Hz) per agent step.
+        episode_steps: env steps per episode (truncation); default from the layout, or
+            one minute.
+        random_goal: redraw goal and fruit at every reset (Random Goal mazes, I-maze).
+        depth_shape: rows x columns of the depth target.
+        depth_far: far range in squares; depth is divided by it and clipped to 1.
+        depth_band: fraction of the image height, centred, that the depth rows span.
+        fovy: vertical field of view in degrees.
+        substeps: physics steps per env step.
+        eta1, eta2: loop-closure thresholds in squares.
+    """
+
+    width: int = 84
+    height: int = 84
+    action_repeat: int = 4
+    episode_steps: int | None = None
+    random_goal: bool = False
+    depth_shape: tuple[int, int] = (4, 16)
+    depth_far: float = 8.0
+    depth_band: float = 0.2
+    fovy: float = 90.0
+    substeps: int = 2
+    eta1: float = 1.0
+    eta2: float = 2.0
+    dynamics: Dynamics = Dynamics()
+
+    def __post_init__(self) -> None:
+        for name in ("width", "height", "action_repeat", "substeps"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or value <= 0:
+                raise ValueError(f"{name} must be a positive integer, got {value!r}")
+        if self.episode_steps is not None and (not isinstance(self.episode_steps, int) or self.episode_steps <= 0):
+            raise ValueError(f"episode_steps must be a positive integer of env steps, got {self.episode_steps!r}")
+        if len(self.depth_shape) != 2 or min(self.depth_shape) <= 0:
+            raise ValueError(f"depth_shape must be two positive integers (rows, cols), got {self.depth_shape!r}")
+        if not 0 < self.depth_band <= 1:
+            raise ValueError(f"depth_band is a fraction of the image height in (0, 1], got {self.depth_band!r}")
+        if not self.depth_far > 0 or not 0 < self.fovy < 180:
+            raise ValueError(f"need depth_far > 0 and 0 < fovy < 180, got {self.depth_far!r}, {self.fovy!r}")
+
+
+class MazeEnv(EnvBase):
+    """First-person navigation in a MuJoCo maze (Mirowski et al., 2017, section 4).
+
+    Args:
+        layout: the maze (see ``navrl.envs.layout``).
+        config: task and sensor settings.
+        seed: seed of the env's generator (spawns, headings, goal and fruit draws).
+    """
+
+    batch_locked = True
+
+    def __init__(self, layout: Layout, config: MazeConfig = MazeConfig(), *, seed: int | None = None) -> None:
+        super().__init__(device="cpu", batch_size=torch.Size([]))
+        self.layout = layout
+        self.config = config
+        self.episode_steps = config.episode_steps or layout.episode_steps or 3600
+        self.model = mujoco.MjModel.from_xml_string(
+            build_mjcf(layout, width=config.width, height=config.height, fovy=config.fovy,
+                       substeps=config.substeps, dynamics=config.dynamics)
+        )
+        self.data = mujoco.MjData(self.model)
+        self._renderer: mujoco.Renderer | None = None
+        self._agent_body = self.model.body("agent").id
+        self._camera = self.model.camera("eye").id
+        self._goal_geom = self.model.geom("goal").id
+        self._fruit_geoms = [self.model.geom(f"fruit_{i}").id for i in range(len(layout.fruit))]
+        self._fruit_kinds = [kind for _, _, kind in layout.fruit]
+        self._fruit_z = np.array([FRUIT_STYLE[k][3] for k in self._fruit_kinds])
+        self._rays = depth_ray_directions(config.depth_shape, fovy_deg=config.fovy,
+                                          aspect=config.width / config.height, band=config.depth_band)
+        self._ray_group = np.zeros(6, dtype=np.uint8)
+        self._ray_group[WALL_GROUP] = 1
+        self._ray_dist = np.zeros(len(self._rays))
+        self._ray_geom = np.zeros(len(self._rays), dtype=np.int32)
+        self._loops = LoopClosureLabeler(config.eta1, config.eta2)
+        self._spawn_xy = np.array([layout.to_world(r, c) for r, c in layout.spawns])
+        self._floor = layout.floor
+        self._goal_xy: np.ndarray | None = None
+        self._fruit_xy = np.zeros((len(self._fruit_geoms), 2))
+        self._fruit_alive = np.zeros(len(self._fruit_geoms), dtype=bool)
+        self._env_steps = 0
+        self._make_spec()
+        # Ray lengths exceed 1 off-axis; MuJoCo's cutoff is a world distance.
+        self._ray_cutoff = config.depth_far * float(np.linalg.norm(self._rays, axis=1).max()) + 1.0
+        self.set_seed(seed)
+
+    # ----------------------------------------------------------------- specs
+    def _make_spec(self) -> None:
+        cfg = self.config
+        n_cells = self.layout.shape[0] * self.layout.shape[1]
+        g_rows, g_cols = self.layout.position_grid
+        flag = Categorical(2, shape=(1,), dtype=torch.bool)
+        self.observation_spec = Composite(
+            {
+                keys.PIXELS: Bounded(0, 255, (cfg.height, cfg.width, 3), dtype=torch.uint8),
+                keys.VELOCITY: Unbounded((6,), dtype=torch.float32),
+                keys.PREV_ACTION: Bounded(0.0, 1.0, (NUM_ACTIONS,), dtype=torch.float32),
+                keys.PREV_REWARD: Unbounded((1,), dtype=torch.float32),
+                keys.TARGETS: Composite(
+                    {
+                        keys.DEPTH[1]: Bounded(0.0, 1.0, cfg.depth_shape, dtype=torch.float32),
+                        keys.DEPTH_CLASS[1]: Categorical(len(DEPTH_EDGES) - 1, shape=cfg.depth_shape),
+                        keys.LOOP_CLOSURE[1]: Categorical(2, shape=(1,)),
+                    }
+                ),
+                keys.TRUTH: Composite(
+                    {
+                        keys.POSITION[1]: Unbounded((2,), dtype=torch.float32),
+                        keys.HEADING[1]: Bounded(-math.pi, math.pi, (1,), dtype=torch.float32),
+                        keys.CELL[1]: Categorical(n_cells, shape=()),
+                        keys.POSITION_CLASS[1]: Categorical(g_rows * g_cols, shape=()),
+                        keys.GOAL_CELL[1]: Bounded(-1, n_cells - 1, (), dtype=torch.int64),
+                        keys.GOAL_REACHED[1]: flag,
+                        keys.RESPAWNED[1]: flag.clone(),
+                        keys.FRUIT_EATEN[1]: flag.clone(),
+                    }
+                ),
+            }
+        )
+        self.action_spec = Categorical(NUM_ACTIONS, shape=())
+        self.reward_spec = Unbounded((1,), dtype=torch.float32)
+        self.done_spec = Composite(
+            {key: Categorical(2, shape=(1,), dtype=torch.bool) for key in (keys.DONE, keys.TERMINATED, keys.TRUNCATED)}
+        )
+
+    def _set_seed(self, seed: int | None) -> None:
+        self._rng = np.random.default_rng(seed)
+
+    # ----------------------------------------------------------------- dynamics
+    def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
+        mujoco.mj_resetData(self.model, self.data)
+        self._env_steps = 0
+        self._draw_goal_and_fruit()
+        self._spawn()
+        mujoco.mj_forward(self.model, self.data)
+        return self._observe(prev_action=None, reward=0.0, goal=False, respawned=True, fruit=False,
+                             reset_loops=True)
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        action = int(tensordict.get(keys.ACTION))
+        self.data.ctrl[:] = ACTIONS[action]
+        reward, goal, respawned, fruit = 0.0, False, False, False
+        for _ in range(self.config.action_repeat):
+            for _ in range(self.config.substeps):
+                mujoco.mj_step(self.model, self.data)
+            self._env_steps += 1
+            r, g, s, f = self._collect()
+            reward += r
+            goal, respawned, fruit = goal or g, respawned or s, fruit or f
+            if self._env_steps >= self.episode_steps:
+                break
+        if respawned:
+            mujoco.mj_forward(self.model, self.data)
+        out = self._observe(prev_action=action, reward=reward, goal=goal, respawned=respawned, fruit=fruit,
+                            reset_loops=respawned)
+        truncated = self._env_steps >= self.episode_steps
+        done = torch.tensor([truncated, False])
+        out.set(keys.REWARD, out.get(keys.PREV_REWARD).clone())
+        out.set(keys.TRUNCATED, done[0:1])
+        out.set(keys.TERMINATED, done[1:2])
+        out.set(keys.DONE, done[0:1].clone())
+        return out
+
+    def _collect(self) -> tuple[float, bool, bool, bool]:
+        """Rewards of the current env step; respawns and refills as the task says."""
+        xy = self.data.qpos[:2]
+        reward, goal, respawn, fruit = 0.0, False, False, False
+        if self._goal_xy is not None and np.hypot(*(xy - self._goal_xy)) < GOAL_RADIUS:
+            reward += GOAL_REWARD
+            goal = respawn = True
+        if self._fruit_alive.any():
+            near = self._fruit_alive & (np.hypot(*(self._fruit_xy - xy).T) < FRUIT_RADIUS)
+            for i in np.flatnonzero(near):
+                reward += FRUIT_REWARD[self._fruit_kinds[i]]
+                self._set_fruit(i, alive=False)
+                fruit = True
+                respawn = respawn or self._fruit_kinds[i] == "melon"
+            if self.layout.respawn_when_cleared and fruit and not self._positive_fruit_left():
+                respawn = True
+        if respawn:
+            if self.layout.refill_on_respawn or self.layout.respawn_when_cleared:
+                for i in range(len(self._fruit_geoms)):
+                    self._set_fruit(i, alive=True)
+            self._spawn()
+        return reward, goal, respawn, fruit
+
+    def _positive_fruit_left(self) -> bool:
+        return any(alive and FRUIT_REWARD[k] > 0 for alive, k in zip(self._fruit_alive, self._fruit_kinds))
+
+    def _draw_goal_and_fruit(self) -> None:
+        layout = self.layout
+        if self.config.random_goal and layout.goal_candidates:
+            cands = layout.goal_candidates
+            goal = cands[self._rng.integers(len(cands))]
+        else:
+            goal = layout.goals[0] if layout.goals else None
+        self._goal_square = goal
+        if goal is None:
+            self._goal_xy = None
+            self.model.geom_pos[self._goal_geom, 2] = _HIDDEN_Z
+        else:
+            self._goal_xy = np.array(layout.to_world(*goal))
+            self.model.geom_pos[self._goal_geom] = (*self._goal_xy, 0.45)
+        if self.config.random_goal and self._fruit_geoms:
+            free = [sq for sq in self._floor if sq != goal]
+            picks = self._rng.choice(len(free), size=min(len(free), len(self._fruit_geoms)), replace=False)
+            squares = [free[i] for i in picks]
+        else:
+            squares = [(r, c) for r, c, _ in layout.fruit]
+        for i, sq in enumerate(squares):
+            self._fruit_xy[i] = layout.to_world(*sq)
+            self._set_fruit(i, alive=True)
+
+    def _set_fruit(self, i: int, *, alive: bool) -> None:
+        self._fruit_alive[i] = alive
+        z = self._fruit_z[i] if alive else _HIDDEN_Z
+        self.model.geom_pos[self._fruit_geoms[i]] = (*self._fruit_xy[i], z)
+
+    def _spawn(self) -> None:
+        """Random spawn square (never the goal's) and random heading, at rest."""
+        choices = self._spawn_xy
+        if self._goal_xy is not None:
+            away = np.hypot(*(choices - self._goal_xy).T) > GOAL_RADIUS
+            if away.any():
+                choices = choices[away]
+        x, y = choices[self._rng.integers(len(choices))]
+        self.data.qpos[:] = (x, y, self._rng.uniform(-math.pi, math.pi))
+        self.data.qvel[:] = 0.0
+
+    # ----------------------------------------------------------------- sensing
+    def _observe(self, *, prev_action: int | None, reward: float, goal: bool, respawned: bool, fruit: bool,
+                 reset_loops: bool) -> TensorDictBase:
+        layout = self.layout
+        x, y, yaw = self.data.qpos
+        cos, sin = math.cos(yaw), math.sin(yaw)
+        vx, vy, wz = self.data.qvel
+        position = np.array([x, y])
+        loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
+        depth = self._depth(x, y, cos, sin)
+        # Small entries are views of three fresh arrays: one allocation each, not one
+        # tensor per scalar (this method is on the hot path).
+        floats = torch.from_numpy(np.array(
+            [cos * vx + sin * vy, -sin * vx + cos * vy, 0.0, 0.0, 0.0, wz,  # velocity, agent frame
+             reward, x, y, math.remainder(yaw, 2 * math.pi)], dtype=np.float32))
+        goal_cell = -1 if self._goal_square is None else layout.cell_index(*self._goal_square)
+        ints = torch.from_numpy(np.array(
+            [loop, layout.cell_index(*layout.to_square(x, y)), layout.position_class(x, y), goal_cell],
+            dtype=np.int64))
+        flags = torch.tensor([goal, respawned, fruit])
+        one_hot = torch.zeros(NUM_ACTIONS)
+        if prev_action is not None:
+            one_hot[prev_action] = 1.0
+        targets = TensorDict._new_unsafe(
+            {
+                keys.DEPTH[1]: torch.from_numpy(depth.astype(np.float32)),
+                keys.DEPTH_CLASS[1]: torch.from_numpy(depth_classes(depth)),
+                keys.LOOP_CLOSURE[1]: ints[0:1],
+            },
+            batch_size=(),
+        )
+        truth = TensorDict._new_unsafe(
+            {
+                keys.POSITION[1]: floats[7:9],
+                keys.HEADING[1]: floats[9:10],
+                keys.CELL[1]: ints[1],
+                keys.POSITION_CLASS[1]: ints[2],
+                keys.GOAL_CELL[1]: ints[3],
+                keys.GOAL_REACHED[1]: flags[0:1],
+                keys.RESPAWNED[1]: flags[1:2],
+                keys.FRUIT_EATEN[1]: flags[2:3],
+            },
+            batch_size=(),
+        )
+        return TensorDict._new_unsafe(
+            {
+                keys.PIXELS: torch.from_numpy(self._render()),
+                keys.VELOCITY: floats[0:6],
+                keys.PREV_ACTION: one_hot,
+                keys.PREV_REWARD: floats[6:7],
+                keys.TARGETS: targets,
+                keys.TRUTH: truth,
+            },
+            batch_size=(),
+        )
+
+    def _depth(self, x: float, y: float, cos: float, sin: float) -> np.ndarray:
+        """Normalised planar depth of the ray grid; no hit (sky) counts as far."""
+        f, left, up = self._rays.T
+        world = np.stack([f * cos - left * sin, f * sin + left * cos, up], axis=-1)
+        mujoco.mj_multiRay(self.model, self.data, np.array([x, y, EYE_HEIGHT]),
+                           world.ravel(), self._ray_group, 1, self._agent_body, self._ray_geom, self._ray_dist,
+                           None, len(world), self._ray_cutoff)
+        dist = np.where(self._ray_dist < 0, self.config.depth_far, self._ray_dist)
+        return np.minimum(dist / self.config.depth_far, 1.0).reshape(self.config.depth_shape)
+
+    def _render(self) -> np.ndarray:
+        if self._renderer is None:
+            self._renderer = mujoco.Renderer(self.model, self.config.height, self.config.width)
+        self._renderer.update_scene(self.data, camera=self._camera)
+        return self._renderer.render()
+
+    def render_view(self) -> np.ndarray:
+        """The current first-person RGB view, ``(height, width, 3)`` uint8."""
+        return self._render()
+
+    def close(self, *, raise_if_closed: bool = True) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        super().close(raise_if_closed=raise_if_closed)

@@ -1,0 +1,230 @@
+"""MJCF world of a layout: merged wall boxes, floor, sky, fruit, goal and the agent body.
+
+The XML is generated directly rather than through ``dm_control.mjcf``: a maze is a
+few dozen elements, generation takes about a millisecond (procedural mazes rebuild
+often), and the element names the env looks up stay plain (``agent``, ``eye``,
+``goal``, ``fruit_3``) instead of dm_control's ``model/``-scoped names.
+
+Rendering is tuned for speed on software EGL (SPEC section 9): no MSAA, no shadows,
+no lights besides the headlight, wall squares merged into few boxes per region.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+from navrl.envs.layout import Layout
+
+WALL_HEIGHT = 1.0
+EYE_HEIGHT = 0.5
+AGENT_RADIUS = 0.25
+AGENT_MASS = 1.0
+
+# Group 0: what the depth rays see (walls, floor). Group 1: props (fruit, goal, cues).
+# Group 3: the agent's own collision geom, never rendered.
+WALL_GROUP, PROP_GROUP, AGENT_GROUP = 0, 1, 3
+
+# Per-region wall themes: (colour 1, colour 2) of a checker texture. Chosen to be
+# distinct in hue and brightness so views of different regions differ.
+_THEMES = (
+    ((0.55, 0.45, 0.35), (0.45, 0.36, 0.28)),  # sandstone
+    ((0.25, 0.35, 0.60), (0.20, 0.28, 0.50)),  # blue
+    ((0.55, 0.20, 0.20), (0.45, 0.15, 0.15)),  # brick red
+    ((0.25, 0.50, 0.30), (0.20, 0.40, 0.24)),  # green
+    ((0.60, 0.55, 0.25), (0.50, 0.45, 0.20)),  # ochre
+    ((0.45, 0.30, 0.55), (0.36, 0.24, 0.45)),  # purple
+    ((0.30, 0.55, 0.55), (0.24, 0.45, 0.45)),  # teal
+    ((0.65, 0.65, 0.65), (0.50, 0.50, 0.50)),  # grey
+    ((0.60, 0.40, 0.20), (0.48, 0.30, 0.15)),  # orange brown
+    ((0.20, 0.20, 0.25), (0.30, 0.30, 0.35)),  # slate
+)
+_CUE_COLOURS = (
+    (1.0, 0.1, 0.1), (0.1, 0.9, 0.1), (0.1, 0.3, 1.0), (1.0, 1.0, 0.1), (1.0, 0.2, 1.0),
+    (0.1, 1.0, 1.0), (1.0, 0.6, 0.1), (1.0, 1.0, 1.0), (0.1, 0.1, 0.1),
+)
+FRUIT_STYLE = {  # kind: (geom type, size, rgba, height above floor)
+    "apple": ("sphere", "0.13", "0.2 0.9 0.2 1", 0.35),
+    "strawberry": ("ellipsoid", "0.11 0.11 0.15", "1 0.15 0.3 1", 0.35),
+    "lemon": ("ellipsoid", "0.15 0.11 0.11", "1 0.95 0.1 1", 0.35),
+    "melon": ("sphere", "0.22", "0.55 0.85 0.25 1", 0.4),
+}
+GOAL_RGBA = "1 0.8 0.1 1"
+
+
+@dataclasses.dataclass(frozen=True)
+class Dynamics:
+    """Agent motion parameters: first-order velocity response, hence momentum.
+
+    With viscous damping ``b`` and force ``F`` the speed tends to ``F / b`` with time
+    constant ``m / b``; actions therefore accelerate the agent as in DeepMind Lab.
+    """
+
+    max_speed: float = 2.5  # squares per second
+    speed_time_constant: float = 0.12  # seconds
+    max_turn_rate: float = 2.6  # radians per second (about 150 degrees per second)
+    turn_time_constant: float = 0.06  # seconds
+
+    @property
+    def linear_damping(self) -> float:
+        return AGENT_MASS / self.speed_time_constant
+
+    @property
+    def yaw_inertia(self) -> float:
+        return 0.4 * AGENT_MASS * AGENT_RADIUS**2
+
+    @property
+    def yaw_damping(self) -> float:
+        return self.yaw_inertia / self.turn_time_constant
+
+
+def wall_boxes(layout: Layout) -> list[tuple[int, int, int, int, int]]:
+    """Cover the plain wall squares with few boxes, one region each.
+
+    Greedy: maximal horizontal runs per row, then runs stacked downwards while the
+    rows below hold the same run. Cue squares get their own box (their panel sits on
+    them). Returns ``(row, col, n_rows, n_cols, region)`` rectangles.
+    """
+    rows, cols = layout.shape
+    plain = layout.walls.copy()
+    for r, c, _ in layout.cues:
+        plain[r, c] = False
+    used = np.zeros_like(plain)
+    boxes = []
+    for r in range(rows):
+        c = 0
+        while c < cols:
+            if not plain[r, c] or used[r, c]:
+                c += 1
+                continue
+            region = layout.regions[r, c]
+            end = c
+            while end + 1 < cols and plain[r, end + 1] and not used[r, end + 1] and layout.regions[r, end + 1] == region:
+                end += 1
+            height = 1
+            while r + height < rows and all(
+                plain[r + height, k] and not used[r + height, k] and layout.regions[r + height, k] == region
+                for k in range(c, end + 1)
+            ):
+                height += 1
+            used[r : r + height, c : end + 1] = True
+            boxes.append((r, c, height, end - c + 1, int(region)))
+            c = end + 1
+    for r, c, _ in layout.cues:
+        boxes.append((r, c, 1, 1, int(layout.regions[r, c])))
+    return boxes
+
+
+def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, substeps: int = 2,
+               dynamics: Dynamics = Dynamics()) -> str:
+    """MJCF XML of ``layout`` with a first-person camera of ``width`` x ``height`` pixels.
+
+    Args:
+        layout: the maze.
+        width, height: off-screen buffer size (the camera's image size).
+        fovy: vertical field of view in degrees (90 as in DeepMind Lab).
+        substeps: physics steps per 60 Hz env step.
+        dynamics: agent speed and momentum.
+    """
+    n_rows, n_cols = layout.shape
+    root = ET.Element("mujoco", model=f"navrl_{layout.name}")
+    ET.SubElement(root, "compiler", angle="radian")
+    ET.SubElement(root, "option", timestep=f"{1.0 / (60 * substeps):.10f}", integrator="implicitfast",
+                  gravity="0 0 0")
+    ET.SubElement(root, "statistic", extent="1", center=f"{n_cols / 2} {n_rows / 2} 0.5")
+    visual = ET.SubElement(root, "visual")
+    ET.SubElement(visual, "global", offwidth=str(width), offheight=str(height))
+    # numquads=1 and a box floor (a plane is drawn as a grid of many quads) halve the
+    # frame time on software EGL.
+    ET.SubElement(visual, "quality", shadowsize="0", offsamples="0", numquads="1")
+    ET.SubElement(visual, "headlight", ambient="0.55 0.55 0.55", diffuse="0.45 0.45 0.45", specular="0 0 0")
+    ET.SubElement(visual, "map", znear="0.02", zfar="60")
+    ET.SubElement(visual, "rgba", haze="0.5 0.6 0.7 1")
+
+    asset = ET.SubElement(root, "asset")
+    ET.SubElement(asset, "texture", name="sky", type="skybox", builtin="gradient",
+                  rgb1="0.55 0.7 0.9", rgb2="0.15 0.2 0.35", width="32", height="32")
+    ET.SubElement(asset, "texture", name="floor", type="2d", builtin="checker",
+                  rgb1="0.42 0.40 0.37", rgb2="0.36 0.34 0.31", width="64", height="64")
+    ET.SubElement(asset, "material", name="floor", texture="floor", texuniform="true", texrepeat="1 1")
+    regions = sorted({int(b[4]) for b in wall_boxes(layout)})
+    for region in regions:
+        rgb1, rgb2 = _THEMES[region % len(_THEMES)]
+        ET.SubElement(asset, "texture", name=f"wall{region}", type="cube", builtin="checker",
+                      rgb1=" ".join(map(str, rgb1)), rgb2=" ".join(map(str, rgb2)),
+                      width="32", height="32", mark="edge", markrgb="0.1 0.1 0.1")
+        ET.SubElement(asset, "material", name=f"wall{region}", texture=f"wall{region}",
+                      texuniform="true", texrepeat="2 2")
+
+    world = ET.SubElement(root, "worldbody")
+    ET.SubElement(world, "geom", name="floor", type="box", material="floor",
+                  size=f"{n_cols / 2} {n_rows / 2} 0.01", pos=f"{n_cols / 2} {n_rows / 2} -0.01",
+                  contype="0", conaffinity="0", group=str(WALL_GROUP))
+    for i, (r, c, h, w, region) in enumerate(wall_boxes(layout)):
+        x = c + w / 2
+        y = n_rows - r - h / 2
+        ET.SubElement(world, "geom", name=f"wall_{i}", type="box", material=f"wall{region}",
+                      size=f"{w / 2} {h / 2} {WALL_HEIGHT / 2}", pos=f"{x} {y} {WALL_HEIGHT / 2}",
+                      contype="0", conaffinity="1", group=str(WALL_GROUP))
+    _add_cue_panels(world, layout)
+    for i, (r, c) in enumerate(layout.decor_melons):
+        x, y = layout.to_world(r, c)
+        kind = FRUIT_STYLE["melon"]
+        ET.SubElement(world, "geom", name=f"decor_{i}", type=kind[0], size=kind[1], rgba=kind[2],
+                      pos=f"{x} {y} {WALL_HEIGHT + 0.35}", contype="0", conaffinity="0", group=str(PROP_GROUP))
+    # Goal and fruit are placed (and hidden) by the env at reset; positions here are defaults.
+    gx, gy = layout.to_world(*(layout.goal_candidates or layout.spawns)[0])
+    ET.SubElement(world, "geom", name="goal", type="cylinder", size="0.18 0.3", rgba=GOAL_RGBA,
+                  pos=f"{gx} {gy} 0.45", contype="0", conaffinity="0", group=str(PROP_GROUP))
+    for i, (r, c, kind) in enumerate(layout.fruit):
+        x, y = layout.to_world(r, c)
+        shape, size, rgba, z = FRUIT_STYLE[kind]
+        ET.SubElement(world, "geom", name=f"fruit_{i}", type=shape, size=size, rgba=rgba,
+                      pos=f"{x} {y} {z}", contype="0", conaffinity="0", group=str(PROP_GROUP))
+    _add_agent(world, dynamics, fovy)
+
+    actuator = ET.SubElement(root, "actuator")
+    force = dynamics.max_speed * dynamics.linear_damping
+    torque = dynamics.max_turn_rate * dynamics.yaw_damping
+    # Site transmission: the force acts along the agent's own axes (forward, left).
+    ET.SubElement(actuator, "motor", name="forward", site="agent_site", gear=f"{force} 0 0 0 0 0",
+                  ctrlrange="-1 1", ctrllimited="true")
+    ET.SubElement(actuator, "motor", name="strafe", site="agent_site", gear=f"0 {force} 0 0 0 0",
+                  ctrlrange="-1 1", ctrllimited="true")
+    ET.SubElement(actuator, "motor", name="turn", joint="agent_yaw", gear=str(torque),
+                  ctrlrange="-1 1", ctrllimited="true")
+    return ET.tostring(root, encoding="unicode")
+
+
+def _add_cue_panels(world: ET.Element, layout: Layout) -> None:
+    """A coloured panel on every face of a cue square that borders floor."""
+    walls = layout.walls
+    n_rows = layout.shape[0]
+    for r, c, colour in layout.cues:
+        rgba = " ".join(map(str, _CUE_COLOURS[(colour - 1) % len(_CUE_COLOURS)])) + " 1"
+        x, y = layout.to_world(r, c)
+        for dr, dc, dx, dy in ((-1, 0, 0, 1), (1, 0, 0, -1), (0, -1, -1, 0), (0, 1, 1, 0)):
+            nr, nc = r + dr, c + dc
+            if 0 <= nr < n_rows and 0 <= nc < layout.shape[1] and not walls[nr, nc]:
+                size = "0.01 0.35 0.3" if dx else "0.35 0.01 0.3"
+                ET.SubElement(world, "geom", type="box", size=size, rgba=rgba,
+                              pos=f"{x + dx * 0.51} {y + dy * 0.51} {EYE_HEIGHT}",
+                              contype="0", conaffinity="0", group=str(PROP_GROUP))
+
+
+def _add_agent(world: ET.Element, dynamics: Dynamics, fovy: float) -> None:
+    # The env sets the start pose through qpos (the joints' zero is the world origin).
+    body = ET.SubElement(world, "body", name="agent", pos=f"0 0 {EYE_HEIGHT}")
+    damping = f"{dynamics.linear_damping}"
+    ET.SubElement(body, "joint", name="agent_x", type="slide", axis="1 0 0", damping=damping)
+    ET.SubElement(body, "joint", name="agent_y", type="slide", axis="0 1 0", damping=damping)
+    ET.SubElement(body, "joint", name="agent_yaw", type="hinge", axis="0 0 1",
+                  damping=f"{dynamics.yaw_damping}")
+    ET.SubElement(body, "geom", name="agent", type="sphere", size=str(AGENT_RADIUS), mass=str(AGENT_MASS),
+                  contype="1", conaffinity="0", group=str(AGENT_GROUP), rgba="0.9 0.9 0.9 1",
+                  friction="0 0 0", condim="1")
+    ET.SubElement(body, "site", name="agent_site", pos="0 0 0")
+    # MuJoCo cameras look along their -z with +y up: x_cam = -left (right), y_cam = up.
+    ET.SubElement(body, "camera", name="eye", pos="0 0 0", xyaxes="0 -1 0 0 0 1", fovy=str(fovy))

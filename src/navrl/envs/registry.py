@@ -1,0 +1,59 @@
+"""Registered mazes: name -> layout file and task settings (SPEC section 2)."""
+
+from __future__ import annotations
+
+import dataclasses
+from importlib import resources
+from pathlib import Path
+
+from navrl.envs.layout import Layout, load_layout
+
+
+@dataclasses.dataclass(frozen=True)
+class MazeEntry:
+    """A registered maze: its layout file, goal rule, episode length and Gymnasium id."""
+
+    layout_file: str
+    random_goal: bool
+    episode_steps: int
+    gym_id: str
+
+
+MAZES: dict[str, MazeEntry] = {
+    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0"),
+    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0"),
+    "static_large": MazeEntry("static_large.txt", False, 10800, "navrl/StaticLarge-v0"),
+    "random_goal_large": MazeEntry("static_large.txt", True, 10800, "navrl/RandomGoalLarge-v0"),
+    "i_maze": MazeEntry("i_maze.txt", True, 3600, "navrl/IMaze-v0"),
+    "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0"),
+    "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0"),
+    "tiny": MazeEntry("tiny.txt", False, 1200, "navrl/Tiny-v0"),
+}
+PROCEDURAL = "procedural"
+# Episode length of procedural mazes scales with their cell count: 72 env steps per
+# cell gives Static 1's 3600 steps for its 5 x 10 cells.
+PROCEDURAL_STEPS_PER_CELL = 72
+
+
+def maze_names() -> list[str]:
+    """Every registered name (plus ``procedural``)."""
+    return [*MAZES, PROCEDURAL]
+
+
+def layout_path(name: str) -> Path:
+    """Path of a registered maze's layout file inside the installed package."""
+    return Path(str(resources.files("navrl.assets") / "mazes" / MAZES[name].layout_file))
+
+
+def resolve_layout(maze: str | Path | Layout) -> tuple[Layout, MazeEntry | None]:
+    """The layout of a registered name, a layout file path, or a ``Layout`` itself."""
+    if isinstance(maze, Layout):
+        return maze, None
+    if isinstance(maze, str) and maze in MAZES:
+        return load_layout(layout_path(maze)), MAZES[maze]
+    path = Path(maze)
+    if path.suffix or path.exists() or "/" in str(maze):
+        return load_layout(path), None
+    raise ValueError(
+        f"unknown maze {maze!r}: use one of {', '.join(maze_names())} or a path to a layout file"
+    )
