@@ -12,12 +12,13 @@ from __future__ import annotations
 import numpy as np
 
 # Class edges on normalised depth (depth / far, far = 8 squares). The paper's edges
-# {0, .05, .175, .3, .425, .55, .675, .8, 1} are uniform on its transformed Z-buffer;
-# ours are the octiles of normalised depth over uniform-random trajectories on
-# static_small and static_large (see README, "Depth classes"), so that the 8 classes
-# are about equally frequent. Bands are finer near, where the mass is; the last band
-# holds everything from the far octile to the far range (and rays into the sky).
-DEPTH_EDGES = (0.0, 0.047, 0.066, 0.087, 0.115, 0.155, 0.225, 0.36, 1.0)
+# {0, .05, .175, .3, .425, .55, .675, .8, 1} are uniform on its transformed Z-buffer
+# ((z / 255) ** 10), which is not ours; ours are the octiles of normalised depth over
+# uniformly random poses on the free space of static_small and static_large
+# (benchmarks/depth_classes.py; histogram in the README), so the 8 classes are about
+# equally frequent. In squares the edges are 0.38, 0.49, 0.59, 0.74, 1.05, 1.46 and
+# 2.18; the last band holds everything farther, up to the far range and the sky.
+DEPTH_EDGES = (0.0, 0.047, 0.061, 0.074, 0.092, 0.131, 0.182, 0.272, 1.0)
 
 
 def depth_ray_directions(shape: tuple[int, int], *, fovy_deg: float, aspect: float, band: float) -> np.ndarray:

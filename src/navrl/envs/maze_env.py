@@ -20,6 +20,7 @@ from torchrl.envs import EnvBase
 
 from navrl import keys
 from navrl.envs.actions import ACTIONS, NUM_ACTIONS
+from navrl.envs.camera import FirstPersonCamera
 from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
 from navrl.envs.layout import Layout
 from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, Dynamics, build_mjcf
@@ -29,6 +30,7 @@ GOAL_REWARD = 10.0
 GOAL_RADIUS = 0.45  # squares, agent centre to goal centre
 FRUIT_RADIUS = 0.4
 _HIDDEN_Z = -10.0
+_SCALAR = torch.Size([])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -99,9 +101,8 @@ class MazeEnv(EnvBase):
                        substeps=config.substeps, dynamics=config.dynamics)
         )
         self.data = mujoco.MjData(self.model)
-        self._renderer: mujoco.Renderer | None = None
+        self._camera: FirstPersonCamera | None = None  # made on first use, in the process that renders
         self._agent_body = self.model.body("agent").id
-        self._camera = self.model.camera("eye").id
         self._goal_geom = self.model.geom("goal").id
         self._fruit_geoms = [self.model.geom(f"fruit_{i}").id for i in range(len(layout.fruit))]
         self._fruit_kinds = [kind for _, _, kind in layout.fruit]
@@ -115,6 +116,7 @@ class MazeEnv(EnvBase):
         self._loops = LoopClosureLabeler(config.eta1, config.eta2)
         self._spawn_xy = np.array([layout.to_world(r, c) for r, c in layout.spawns])
         self._floor = layout.floor
+        self._goal_square: tuple[int, int] | None = None
         self._goal_xy: np.ndarray | None = None
         self._fruit_xy = np.zeros((len(self._fruit_geoms), 2))
         self._fruit_alive = np.zeros(len(self._fruit_geoms), dtype=bool)
@@ -187,7 +189,8 @@ class MazeEnv(EnvBase):
             r, g, s, f = self._collect()
             reward += r
             goal, respawned, fruit = goal or g, respawned or s, fruit or f
-            if self._env_steps >= self.episode_steps:
+            # A respawn ends the action: the next observation is the fresh start.
+            if respawned or self._env_steps >= self.episode_steps:
                 break
         if respawned:
             mujoco.mj_forward(self.model, self.data)
@@ -276,7 +279,7 @@ class MazeEnv(EnvBase):
         vx, vy, wz = self.data.qvel
         position = np.array([x, y])
         loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
-        depth = self._depth(x, y, cos, sin)
+        depth = self.depth_at(x, y, yaw)
         # Small entries are views of three fresh arrays: one allocation each, not one
         # tensor per scalar (this method is on the hot path).
         floats = torch.from_numpy(np.array(
@@ -296,7 +299,7 @@ class MazeEnv(EnvBase):
                 keys.DEPTH_CLASS[1]: torch.from_numpy(depth_classes(depth)),
                 keys.LOOP_CLOSURE[1]: ints[0:1],
             },
-            batch_size=(),
+            batch_size=_SCALAR,
         )
         truth = TensorDict._new_unsafe(
             {
@@ -309,7 +312,7 @@ class MazeEnv(EnvBase):
                 keys.RESPAWNED[1]: flags[1:2],
                 keys.FRUIT_EATEN[1]: flags[2:3],
             },
-            batch_size=(),
+            batch_size=_SCALAR,
         )
         return TensorDict._new_unsafe(
             {
@@ -320,11 +323,12 @@ class MazeEnv(EnvBase):
                 keys.TARGETS: targets,
                 keys.TRUTH: truth,
             },
-            batch_size=(),
+            batch_size=_SCALAR,
         )
 
-    def _depth(self, x: float, y: float, cos: float, sin: float) -> np.ndarray:
-        """Normalised planar depth of the ray grid; no hit (sky) counts as far."""
+    def depth_at(self, x: float, y: float, yaw: float) -> np.ndarray:
+        """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far."""
+        cos, sin = math.cos(yaw), math.sin(yaw)
         f, left, up = self._rays.T
         world = np.stack([f * cos - left * sin, f * sin + left * cos, up], axis=-1)
         mujoco.mj_multiRay(self.model, self.data, np.array([x, y, EYE_HEIGHT]),
@@ -334,17 +338,32 @@ class MazeEnv(EnvBase):
         return np.minimum(dist / self.config.depth_far, 1.0).reshape(self.config.depth_shape)
 
     def _render(self) -> np.ndarray:
-        if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.model, self.config.height, self.config.width)
-        self._renderer.update_scene(self.data, camera=self._camera)
-        return self._renderer.render()
+        if self._camera is None:
+            self._camera = FirstPersonCamera(self.model, self.config.width, self.config.height)
+        return self._camera.render(self.data)
+
+    @property
+    def goal_square(self) -> tuple[int, int] | None:
+        """``(row, col)`` of this episode's goal, or None for a goal-less task."""
+        return self._goal_square
+
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        """Agent ``(x, y, yaw)`` in world coordinates (squares, radians)."""
+        x, y, yaw = self.data.qpos
+        return float(x), float(y), float(yaw)
+
+    def fruit_state(self) -> list[tuple[float, float, str, bool]]:
+        """Every fruit of the episode: ``(x, y, kind, alive)``."""
+        return [(float(x), float(y), kind, bool(alive))
+                for (x, y), kind, alive in zip(self._fruit_xy, self._fruit_kinds, self._fruit_alive)]
 
     def render_view(self) -> np.ndarray:
         """The current first-person RGB view, ``(height, width, 3)`` uint8."""
         return self._render()
 
     def close(self, *, raise_if_closed: bool = True) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
         super().close(raise_if_closed=raise_if_closed)

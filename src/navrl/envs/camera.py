@@ -1,0 +1,74 @@
+"""Off-screen first-person camera: one GL context, one scene, one read-back per frame.
+
+MuJoCo picks its GL backend from ``MUJOCO_GL`` when ``mujoco`` is first imported. A
+program that imported ``mujoco`` before ``navrl`` with the variable unset would get
+GLFW, which fails without a display; this camera therefore makes its own context:
+EGL unless ``MUJOCO_GL`` names another backend, whatever the import order was.
+"""
+
+from __future__ import annotations
+
+import os
+
+import mujoco
+import numpy as np
+
+
+def _gl_context_class() -> type:
+    backend = os.environ.get("MUJOCO_GL", "").strip().lower()
+    try:
+        if backend in ("", "egl"):
+            from mujoco.egl import GLContext
+        elif backend == "osmesa":
+            from mujoco.osmesa import GLContext
+        else:
+            from mujoco.glfw import GLContext
+    except ImportError as err:
+        raise RuntimeError(
+            f"cannot create a {backend or 'egl'} OpenGL context ({err}); on a headless Linux machine "
+            "use MUJOCO_GL=egl (Mesa's libEGL) or MUJOCO_GL=osmesa (apt-get install libosmesa6), "
+            "and leave PYOPENGL_PLATFORM unset"
+        ) from err
+    return GLContext
+
+
+class FirstPersonCamera:
+    """Renders a model's named camera to ``(height, width, 3)`` uint8 RGB arrays."""
+
+    def __init__(self, model: mujoco.MjModel, width: int, height: int, camera: str = "eye") -> None:
+        self._model = model
+        self._context = _gl_context_class()(width, height)
+        self._context.make_current()
+        self._mjr = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._mjr)
+        self._scene = mujoco.MjvScene(model, maxgeom=model.ngeom + 16)
+        self._option = mujoco.MjvOption()
+        self._perturb = mujoco.MjvPerturb()
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._camera.fixedcamid = model.camera(camera).id
+        self._rect = mujoco.MjrRect(0, 0, width, height)
+        self._shape = (height, width, 3)
+
+    def render(self, data: mujoco.MjData) -> np.ndarray:
+        """The camera's view of ``data``'s state, top row first."""
+        self._context.make_current()
+        mujoco.mjv_updateScene(self._model, data, self._option, self._perturb, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        mujoco.mjr_render(self._rect, self._scene, self._mjr)
+        pixels = np.empty(self._shape, dtype=np.uint8)
+        mujoco.mjr_readPixels(pixels, None, self._rect, self._mjr)
+        return np.ascontiguousarray(pixels[::-1])  # OpenGL rows run bottom-up
+
+    def close(self) -> None:
+        if self._mjr is not None:
+            with self._context.as_current():
+                self._mjr.free()
+            self._mjr = None
+            self._context.free()
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown: GL may already be gone
+            pass
