@@ -289,8 +289,8 @@ class MazeEnv(EnvBase):
         ints = torch.from_numpy(np.array(
             [loop, layout.cell_index(*layout.to_square(x, y)), layout.position_class(x, y), goal_cell],
             dtype=np.int64))
-        flags = torch.tensor([goal, respawned, fruit])
-        one_hot = torch.zeros(NUM_ACTIONS)
+        flags = torch.from_numpy(np.array([goal, respawned, fruit]))
+        one_hot = np.zeros(NUM_ACTIONS, dtype=np.float32)
         if prev_action is not None:
             one_hot[prev_action] = 1.0
         targets = TensorDict._new_unsafe(
@@ -318,7 +318,7 @@ class MazeEnv(EnvBase):
             {
                 keys.PIXELS: torch.from_numpy(self._render()),
                 keys.VELOCITY: floats[0:6],
-                keys.PREV_ACTION: one_hot,
+                keys.PREV_ACTION: torch.from_numpy(one_hot),
                 keys.PREV_REWARD: floats[6:7],
                 keys.TARGETS: targets,
                 keys.TRUTH: truth,
@@ -329,8 +329,8 @@ class MazeEnv(EnvBase):
     def depth_at(self, x: float, y: float, yaw: float) -> np.ndarray:
         """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far."""
         cos, sin = math.cos(yaw), math.sin(yaw)
-        f, left, up = self._rays.T
-        world = np.stack([f * cos - left * sin, f * sin + left * cos, up], axis=-1)
+        rotation = np.array([[cos, -sin, 0.0], [sin, cos, 0.0], [0.0, 0.0, 1.0]])
+        world = self._rays @ rotation.T
         mujoco.mj_multiRay(self.model, self.data, np.array([x, y, EYE_HEIGHT]),
                            world.ravel(), self._ray_group, 1, self._agent_body, self._ray_geom, self._ray_dist,
                            None, len(world), self._ray_cutoff)

@@ -146,9 +146,13 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     asset = ET.SubElement(root, "asset")
     ET.SubElement(asset, "texture", name="sky", type="skybox", builtin="gradient",
                   rgb1="0.55 0.7 0.9", rgb2="0.15 0.2 0.35", width="32", height="32")
-    ET.SubElement(asset, "texture", name="floor", type="2d", builtin="checker",
+    ET.SubElement(asset, "texture", name="floor", type="cube", builtin="checker",
                   rgb1="0.42 0.40 0.37", rgb2="0.36 0.34 0.31", width="64", height="64")
     ET.SubElement(asset, "material", name="floor", texture="floor", texuniform="true", texrepeat="1 1")
+    # Props glow a little (emission) so they stand out from afar under the headlight.
+    ET.SubElement(asset, "material", name="goal", rgba=GOAL_RGBA, emission="0.6", specular="0")
+    for kind, (_, _, rgba, _) in FRUIT_STYLE.items():
+        ET.SubElement(asset, "material", name=kind, rgba=rgba, emission="0.4", specular="0")
     regions = sorted({int(b[4]) for b in wall_boxes(layout)})
     for region in regions:
         rgb1, rgb2 = _THEMES[region % len(_THEMES)]
@@ -172,16 +176,16 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     for i, (r, c) in enumerate(layout.decor_melons):
         x, y = layout.to_world(r, c)
         kind = FRUIT_STYLE["melon"]
-        ET.SubElement(world, "geom", name=f"decor_{i}", type=kind[0], size=kind[1], rgba=kind[2],
+        ET.SubElement(world, "geom", name=f"decor_{i}", type=kind[0], size=kind[1], material="melon",
                       pos=f"{x} {y} {WALL_HEIGHT + 0.35}", contype="0", conaffinity="0", group=str(PROP_GROUP))
     # Goal and fruit are placed (and hidden) by the env at reset; positions here are defaults.
     gx, gy = layout.to_world(*(layout.goal_candidates or layout.spawns)[0])
-    ET.SubElement(world, "geom", name="goal", type="cylinder", size="0.18 0.3", rgba=GOAL_RGBA,
+    ET.SubElement(world, "geom", name="goal", type="cylinder", size="0.18 0.3", material="goal",
                   pos=f"{gx} {gy} 0.45", contype="0", conaffinity="0", group=str(PROP_GROUP))
     for i, (r, c, kind) in enumerate(layout.fruit):
         x, y = layout.to_world(r, c)
-        shape, size, rgba, z = FRUIT_STYLE[kind]
-        ET.SubElement(world, "geom", name=f"fruit_{i}", type=shape, size=size, rgba=rgba,
+        shape, size, _, z = FRUIT_STYLE[kind]
+        ET.SubElement(world, "geom", name=f"fruit_{i}", type=shape, size=size, material=kind,
                       pos=f"{x} {y} {z}", contype="0", conaffinity="0", group=str(PROP_GROUP))
     _add_agent(world, dynamics, fovy)
 
@@ -222,9 +226,12 @@ def _add_agent(world: ET.Element, dynamics: Dynamics, fovy: float) -> None:
     ET.SubElement(body, "joint", name="agent_y", type="slide", axis="0 1 0", damping=damping)
     ET.SubElement(body, "joint", name="agent_yaw", type="hinge", axis="0 0 1",
                   damping=f"{dynamics.yaw_damping}")
+    # priority: a contact takes condim and friction from its higher-priority geom (else
+    # the max over the pair, i.e. the walls' default friction 1, condim 3), so the agent
+    # slides along walls instead of gripping them and being twisted round to face them.
     ET.SubElement(body, "geom", name="agent", type="sphere", size=str(AGENT_RADIUS), mass=str(AGENT_MASS),
                   contype="1", conaffinity="0", group=str(AGENT_GROUP), rgba="0.9 0.9 0.9 1",
-                  friction="0 0 0", condim="1")
+                  friction="0 0 0", condim="1", priority="1")
     ET.SubElement(body, "site", name="agent_site", pos="0 0 0")
     # MuJoCo cameras look along their -z with +y up: x_cam = -left (right), y_cam = up.
     ET.SubElement(body, "camera", name="eye", pos="0 0 0", xyaxes="0 -1 0 0 0 1", fovy=str(fovy))

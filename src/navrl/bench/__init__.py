@@ -1,0 +1,1 @@
+"""Throughput benchmarks behind ``navrl-bench``."""

@@ -1,0 +1,49 @@
+"""``navrl-bench {env,model}``: throughput benchmarks, results as JSON."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+
+
+def _env(args: argparse.Namespace) -> dict:
+    from navrl.bench.env import run
+
+    return run(tuple(args.mazes), steps=args.steps, repeats=args.repeats, width=args.width, height=args.height)
+
+
+def _model(args: argparse.Namespace) -> dict:
+    from navrl.bench.model import run
+
+    return run(None)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="navrl-bench", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="what", required=True)
+    env = sub.add_parser("env", help="agent steps/s of the maze env, one and two processes")
+    env.add_argument("--mazes", nargs="+", default=["static_small", "static_large"])
+    env.add_argument("--steps", type=int, default=2000)
+    env.add_argument("--repeats", type=int, default=5)
+    env.add_argument("--width", type=int, default=84)
+    env.add_argument("--height", type=int, default=84)
+    env.set_defaults(fn=_env)
+    model = sub.add_parser("model", help="forward+backward frames/s of every agent")
+    model.set_defaults(fn=_model)
+    for p in (env, model):
+        p.add_argument("--out", default=None, help="JSON path (default benchmarks/results/<what>.json)")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    result = args.fn(args)
+    out = Path(args.out or f"benchmarks/results/{args.what}.json")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2) + "\n")
+    json.dump(result, sys.stdout, indent=2)
+    print(f"\nwrote {out}")
+
+
+if __name__ == "__main__":
+    main()
