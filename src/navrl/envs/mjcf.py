@@ -29,7 +29,7 @@ WALL_GROUP, PROP_GROUP, AGENT_GROUP = 0, 1, 3
 
 # Per-region wall themes: (colour 1, colour 2) of a checker texture. Chosen to be
 # distinct in hue and brightness so views of different regions differ.
-_THEMES = (
+WALL_THEMES = (
     ((0.55, 0.45, 0.35), (0.45, 0.36, 0.28)),  # sandstone
     ((0.25, 0.35, 0.60), (0.20, 0.28, 0.50)),  # blue
     ((0.55, 0.20, 0.20), (0.45, 0.15, 0.15)),  # brick red
@@ -41,7 +41,7 @@ _THEMES = (
     ((0.60, 0.40, 0.20), (0.48, 0.30, 0.15)),  # orange brown
     ((0.20, 0.20, 0.25), (0.30, 0.30, 0.35)),  # slate
 )
-_CUE_COLOURS = (
+CUE_COLOURS = (
     (1.0, 0.1, 0.1), (0.1, 0.9, 0.1), (0.1, 0.3, 1.0), (1.0, 1.0, 0.1), (1.0, 0.2, 1.0),
     (0.1, 1.0, 1.0), (1.0, 0.6, 0.1), (1.0, 1.0, 1.0), (0.1, 0.1, 0.1),
 )
@@ -147,7 +147,8 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     ET.SubElement(asset, "texture", name="sky", type="skybox", builtin="gradient",
                   rgb1="0.55 0.7 0.9", rgb2="0.15 0.2 0.35", width="32", height="32")
     ET.SubElement(asset, "texture", name="floor", type="cube", builtin="checker",
-                  rgb1="0.42 0.40 0.37", rgb2="0.36 0.34 0.31", width="64", height="64")
+                  rgb1="0.50 0.46 0.41", rgb2="0.34 0.31 0.28", width="64", height="64",
+                  mark="random", random="0.08", markrgb="0.2 0.18 0.16")
     ET.SubElement(asset, "material", name="floor", texture="floor", texuniform="true", texrepeat="1 1")
     # Props glow a little (emission) so they stand out from afar under the headlight.
     ET.SubElement(asset, "material", name="goal", rgba=GOAL_RGBA, emission="0.6", specular="0")
@@ -155,12 +156,13 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
         ET.SubElement(asset, "material", name=kind, rgba=rgba, emission="0.4", specular="0")
     regions = sorted({int(b[4]) for b in wall_boxes(layout)})
     for region in regions:
-        rgb1, rgb2 = _THEMES[region % len(_THEMES)]
-        ET.SubElement(asset, "texture", name=f"wall{region}", type="cube", builtin="checker",
-                      rgb1=" ".join(map(str, rgb1)), rgb2=" ".join(map(str, rgb2)),
-                      width="32", height="32", mark="edge", markrgb="0.1 0.1 0.1")
+        rgb1, rgb2 = WALL_THEMES[region % len(WALL_THEMES)]
+        # Speckled flat colour: texture for optic flow without a checker seam at eye level.
+        ET.SubElement(asset, "texture", name=f"wall{region}", type="cube", builtin="flat",
+                      rgb1=" ".join(map(str, rgb1)), rgb2=" ".join(map(str, rgb1)), width="64", height="64",
+                      mark="random", random="0.15", markrgb=" ".join(map(str, rgb2)))
         ET.SubElement(asset, "material", name=f"wall{region}", texture=f"wall{region}",
-                      texuniform="true", texrepeat="2 2")
+                      texuniform="true", texrepeat="1 1")
 
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "geom", name="floor", type="box", material="floor",
@@ -207,7 +209,7 @@ def _add_cue_panels(world: ET.Element, layout: Layout) -> None:
     walls = layout.walls
     n_rows = layout.shape[0]
     for r, c, colour in layout.cues:
-        rgba = " ".join(map(str, _CUE_COLOURS[(colour - 1) % len(_CUE_COLOURS)])) + " 1"
+        rgba = " ".join(map(str, CUE_COLOURS[(colour - 1) % len(CUE_COLOURS)])) + " 1"
         x, y = layout.to_world(r, c)
         for dr, dc, dx, dy in ((-1, 0, 0, 1), (1, 0, 0, -1), (0, -1, -1, 0), (0, 1, 1, 0)):
             nr, nc = r + dr, c + dc

@@ -1,0 +1,1 @@
+"""Console entry points; each is a thin argparse or Hydra front end."""

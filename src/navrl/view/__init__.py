@@ -1,0 +1,1 @@
+"""Pictures and videos of mazes and tours (``navrl-view``)."""
