@@ -12,9 +12,10 @@ _os.environ.setdefault("MUJOCO_GL", "egl")
 from navrl import keys  # noqa: E402
 from navrl.envs import make_env  # noqa: E402
 from navrl.envs.gym import register_envs as _register_envs  # noqa: E402
+from navrl.models import make_agent  # noqa: E402
 
 # Gymnasium convention (as ale_py): importing the package registers its env ids.
 _register_envs()
 
 __version__ = "0.1.0"
-__all__ = ["keys", "make_env"]
+__all__ = ["keys", "make_agent", "make_env"]

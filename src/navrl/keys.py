@@ -39,4 +39,38 @@ GOAL_REACHED = (TRUTH, "goal_reached")  # bool (1,), the goal was reached on thi
 RESPAWNED = (TRUTH, "respawned")  # bool (1,), the agent was respawned on this step
 FRUIT_EATEN = (TRUTH, "fruit_eaten")  # bool (1,), a fruit was collected on this step
 
+# Agent outputs (navrl.models) and loss intermediates (navrl.objectives).
+# Trunk activations.
+FEATURES = "features"  # f_t, float32 (256,), the conv encoder's output
+LSTM1 = "lstm1"  # Nav core, output of the first LSTM (64 or 128,)
+LSTM1_INPUT = "lstm1_input"  # Nav core, [f_t, r_{t-1}]
+LSTM2_INPUT = "lstm2_input"  # Nav core, [f_t, LSTM1 out, v_t, a_{t-1}]
+HIDDEN = "hidden"  # h_t, float32 (256,), output of the top LSTM
+
+# Recurrent state (read at the root, written under "next"; see LSTMModule).
+RECURRENT_STATE_H = "recurrent_state_h"  # LSTM A3C
+RECURRENT_STATE_C = "recurrent_state_c"
+RECURRENT_STATE_H1 = "recurrent_state_h1"  # Nav A3C, first LSTM
+RECURRENT_STATE_C1 = "recurrent_state_c1"
+RECURRENT_STATE_H2 = "recurrent_state_h2"  # Nav A3C, second LSTM
+RECURRENT_STATE_C2 = "recurrent_state_c2"
+
+# Policy and value.
+LOGITS = "logits"  # float32 (8,), unnormalised action log-probabilities
+STATE_VALUE = "state_value"  # float32 (1,), V(s_t)
+ADVANTAGE = "advantage"  # float32 (1,), n-step return minus V(s_t), detached
+VALUE_TARGET = "value_target"  # float32 (1,), n-step return, detached
+
+# Auxiliary predictions.
+PREDICTIONS = "predictions"
+PRED_DEPTH_D1 = (PREDICTIONS, "depth_d1")  # (4, 16, 8) logits, or (4, 16) for [MSE]
+PRED_DEPTH_D2 = (PREDICTIONS, "depth_d2")
+PRED_LOOP_CLOSURE = (PREDICTIONS, "loop_closure")  # (2,) logits
+PRED_REWARD = (PREDICTIONS, "reward")  # (3,) logits: zero, positive, negative
+
+# Reward-prediction replay items (UNREAL-style, one item per frame triple).
+FRAMES = "frames"  # uint8 (3, H, W, 3), s_{t-2}, s_{t-1}, s_t
+FRAME_FEATURES = "frame_features"  # float32 (3, conv features)
+REWARD_CLASS = "reward_class"  # int64 (), class of r_{t+1}: 0 zero, 1 positive, 2 negative
+
 __all__ = [name for name in dir() if name.isupper()]

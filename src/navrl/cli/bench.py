@@ -18,7 +18,7 @@ def _env(args: argparse.Namespace) -> dict:
 def _model(args: argparse.Namespace) -> dict:
     from navrl.bench.model import run
 
-    return run(None)
+    return run(None, names=args.agents)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -32,6 +32,7 @@ def main(argv: list[str] | None = None) -> None:
     env.add_argument("--height", type=int, default=84)
     env.set_defaults(fn=_env)
     model = sub.add_parser("model", help="forward+backward frames/s of every agent")
+    model.add_argument("--agents", nargs="+", default=None, help="agent names (default: all)")
     model.set_defaults(fn=_model)
     for p in (env, model):
         p.add_argument("--out", default=None, help="JSON path (default benchmarks/results/<what>.json)")

@@ -183,8 +183,7 @@ class MazeEnv(EnvBase):
         self.data.ctrl[:] = ACTIONS[action]
         reward, goal, respawned, fruit = 0.0, False, False, False
         for _ in range(self.config.action_repeat):
-            for _ in range(self.config.substeps):
-                mujoco.mj_step(self.model, self.data)
+            mujoco.mj_step(self.model, self.data, self.config.substeps)
             self._env_steps += 1
             r, g, s, f = self._collect()
             reward += r
