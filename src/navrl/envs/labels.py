@@ -68,12 +68,12 @@ class LoopClosureLabeler:
 
     def update(self, position: np.ndarray) -> int:
         """Append ``position`` and return its label."""
-        history = self._positions[: self._n]
         label = 0
         if self._n > 1:
-            dist = np.sqrt(((history - position) ** 2).sum(-1))
-            far = np.flatnonzero(dist > self.eta2)
-            if far.size and (dist[: far[-1]] <= self.eta1).any():
+            delta = self._positions[: self._n] - position
+            dist2 = np.einsum("ij,ij->i", delta, delta)  # squared distances: no sqrt needed
+            far = np.flatnonzero(dist2 > self.eta2**2)
+            if far.size and (dist2[: far[-1]] <= self.eta1**2).any():
                 label = 1
         if self._n == len(self._positions):
             self._positions = np.concatenate([self._positions, np.zeros_like(self._positions)])

@@ -193,15 +193,8 @@ class MazeEnv(EnvBase):
                 break
         if respawned:
             mujoco.mj_forward(self.model, self.data)
-        out = self._observe(prev_action=action, reward=reward, goal=goal, respawned=respawned, fruit=fruit,
-                            reset_loops=respawned)
-        truncated = self._env_steps >= self.episode_steps
-        done = torch.tensor([truncated, False])
-        out.set(keys.REWARD, out.get(keys.PREV_REWARD).clone())
-        out.set(keys.TRUNCATED, done[0:1])
-        out.set(keys.TERMINATED, done[1:2])
-        out.set(keys.DONE, done[0:1].clone())
-        return out
+        return self._observe(prev_action=action, reward=reward, goal=goal, respawned=respawned, fruit=fruit,
+                             reset_loops=respawned, truncated=self._env_steps >= self.episode_steps)
 
     def _collect(self) -> tuple[float, bool, bool, bool]:
         """Rewards of the current env step; respawns and refills as the task says."""
@@ -271,7 +264,8 @@ class MazeEnv(EnvBase):
 
     # ----------------------------------------------------------------- sensing
     def _observe(self, *, prev_action: int | None, reward: float, goal: bool, respawned: bool, fruit: bool,
-                 reset_loops: bool) -> TensorDictBase:
+                 reset_loops: bool, truncated: bool | None = None) -> TensorDictBase:
+        """The observation, targets and truth; with ``truncated``, also reward and done flags."""
         layout = self.layout
         x, y, yaw = self.data.qpos
         cos, sin = math.cos(yaw), math.sin(yaw)
@@ -283,12 +277,13 @@ class MazeEnv(EnvBase):
         # tensor per scalar (this method is on the hot path).
         floats = torch.from_numpy(np.array(
             [cos * vx + sin * vy, -sin * vx + cos * vy, 0.0, 0.0, 0.0, wz,  # velocity, agent frame
-             reward, x, y, math.remainder(yaw, 2 * math.pi)], dtype=np.float32))
+             reward, x, y, math.remainder(yaw, 2 * math.pi), reward], dtype=np.float32))
         goal_cell = -1 if self._goal_square is None else layout.cell_index(*self._goal_square)
         ints = torch.from_numpy(np.array(
             [loop, layout.cell_index(*layout.to_square(x, y)), layout.position_class(x, y), goal_cell],
             dtype=np.int64))
-        flags = torch.from_numpy(np.array([goal, respawned, fruit]))
+        # goal, respawned, fruit, then done, terminated, truncated (episodes only truncate).
+        flags = torch.from_numpy(np.array([goal, respawned, fruit, bool(truncated), False, bool(truncated)]))
         one_hot = np.zeros(NUM_ACTIONS, dtype=np.float32)
         if prev_action is not None:
             one_hot[prev_action] = 1.0
@@ -313,17 +308,18 @@ class MazeEnv(EnvBase):
             },
             batch_size=_SCALAR,
         )
-        return TensorDict._new_unsafe(
-            {
-                keys.PIXELS: torch.from_numpy(self._render()),
-                keys.VELOCITY: floats[0:6],
-                keys.PREV_ACTION: torch.from_numpy(one_hot),
-                keys.PREV_REWARD: floats[6:7],
-                keys.TARGETS: targets,
-                keys.TRUTH: truth,
-            },
-            batch_size=_SCALAR,
-        )
+        out = {
+            keys.PIXELS: torch.from_numpy(self._render()),
+            keys.VELOCITY: floats[0:6],
+            keys.PREV_ACTION: torch.from_numpy(one_hot),
+            keys.PREV_REWARD: floats[6:7],
+            keys.TARGETS: targets,
+            keys.TRUTH: truth,
+        }
+        if truncated is not None:
+            out.update({keys.REWARD: floats[10:11], keys.DONE: flags[3:4], keys.TERMINATED: flags[4:5],
+                        keys.TRUNCATED: flags[5:6]})
+        return TensorDict._new_unsafe(out, batch_size=_SCALAR)
 
     def depth_at(self, x: float, y: float, yaw: float) -> np.ndarray:
         """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far."""

@@ -159,7 +159,7 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
         rgb1, rgb2 = WALL_THEMES[region % len(WALL_THEMES)]
         # Speckled flat colour: texture for optic flow without a checker seam at eye level.
         ET.SubElement(asset, "texture", name=f"wall{region}", type="cube", builtin="flat",
-                      rgb1=" ".join(map(str, rgb1)), rgb2=" ".join(map(str, rgb1)), width="64", height="64",
+                      rgb1=" ".join(map(str, rgb1)), rgb2=" ".join(map(str, rgb1)), width="32", height="32",
                       mark="random", random="0.15", markrgb=" ".join(map(str, rgb2)))
         ET.SubElement(asset, "material", name=f"wall{region}", texture=f"wall{region}",
                       texuniform="true", texrepeat="1 1")
