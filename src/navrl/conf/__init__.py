@@ -1,0 +1,1 @@
+"""navrl-train's Hydra config tree (package data; see docs/training.md)."""

@@ -1,0 +1,5 @@
+# lstm_a3c: navrl.make_agent options (AgentConfig fields); docs/agents.md lists the agents.
+name: lstm_a3c
+options:
+  lstm1_size: 64
+  reward_clip: false  # true: the paper's '*' version

@@ -1,0 +1,5 @@
+# nav_a3c_d1l: navrl.make_agent options (AgentConfig fields); docs/agents.md lists the agents.
+name: nav_a3c_d1l
+options:
+  lstm1_size: 64
+  reward_clip: false  # true: the paper's '*' version

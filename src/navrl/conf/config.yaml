@@ -1,0 +1,31 @@
+# navrl-train: one training run (SPEC sections 4, 5). Values only; the wiring is
+# navrl.train.config.TrainConfig.from_conf and navrl.train.train.
+defaults:
+  - maze: tiny
+  - agent: nav_a3c
+  - trainer: batched
+  - logger: csv
+  - sweep: none
+  - _self_
+
+seed: 0
+curve_window: 12500    # agent steps per learning-curve point (5e4 env steps)
+progress: true
+loss:                  # navrl.objectives.make_loss keywords
+  gamma: 0.99
+  entropy_coeff: 5e-4  # paper's range [1e-4, 1e-3]
+  critic_coeff: 0.5
+  beta_d1: 3.33        # {3.33, 10, 33}
+  beta_d2: 1.0         # {1, 3.33, 10}
+  beta_l: 1.0          # {1, 3.33, 10}
+  beta_r: 1.0
+  truncation: cut
+
+hydra:
+  run:
+    dir: runs/${maze.name}/${agent.name}/${now:%Y-%m-%d_%H-%M-%S}
+  sweep:
+    dir: multirun/${maze.name}/${agent.name}/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false

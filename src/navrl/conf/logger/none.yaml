@@ -1,0 +1,3 @@
+# TorchRL logger off: only curve.csv and summary.json.
+kind: ''
+options: {}

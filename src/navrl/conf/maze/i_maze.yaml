@@ -1,0 +1,6 @@
+# i_maze: navrl.make_env options; null keeps the maze's default (README, Mazes).
+name: i_maze
+options:
+  width: 84
+  height: 84
+  episode_steps: null  # env steps (60 Hz)

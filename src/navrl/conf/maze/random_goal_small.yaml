@@ -1,0 +1,6 @@
+# random_goal_small: navrl.make_env options; null keeps the maze's default (README, Mazes).
+name: random_goal_small
+options:
+  width: 84
+  height: 84
+  episode_steps: null  # env steps (60 Hz)

@@ -1,0 +1,6 @@
+# stairway_to_melon: navrl.make_env options; null keeps the maze's default (README, Mazes).
+name: stairway_to_melon
+options:
+  width: 84
+  height: 84
+  episode_steps: null  # env steps (60 Hz)

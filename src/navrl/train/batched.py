@@ -1,0 +1,121 @@
+"""The ``batched`` trainer: many envs, TorchRL's multi-process collector, one learner (SPEC section 4).
+
+The synchronous counterpart of A3C (A2C): ``num_workers`` collector processes,
+each stepping ``envs_per_worker`` envs in a ``SerialEnv``, deliver
+``rows = num_workers * envs_per_worker`` non-overlapping chunks of
+``chunk_len`` steps per batch (``frames_per_batch = rows * chunk_len``,
+``split_trajs=False``). The collector keeps each env's TensorDict between
+batches, so the LSTM state in ``recurrent_state_*`` (written by the policy
+under ``"next"`` and moved to the root by the collector) runs on across chunk
+boundaries and is zeroed by the primer at a reset, where ``InitTracker`` marks
+``is_init``. The learner sees the batch as ``[rows, chunk_len]`` and applies the
+same composed loss as A3C: one update per batch, the gradient norm clipped, the
+shared RMSProp with the learning rate annealed linearly to zero.
+"""
+
+from __future__ import annotations
+
+import logging
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+import torch
+from torchrl.collectors import MultiAsyncCollector, MultiSyncCollector
+from torchrl.weight_update import SharedMemWeightSyncScheme
+
+from navrl.models import Agent
+from navrl.objectives import CompositeLoss, make_loss
+from navrl.train.config import TrainConfig
+from navrl.train.optim import SharedRMSprop, annealed_lr, set_lr
+from navrl.train.run import (
+    Run,
+    build_agent,
+    env_seed,
+    loss_scalars,
+    make_serial_env,
+    record_episodes,
+    resolve_workers,
+)
+
+logger = logging.getLogger(__name__)
+
+
+def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
+    """Trains ``cfg.agent`` on ``cfg.maze`` for ``cfg.total_steps`` agent steps; returns the summary.
+
+    Resumes from ``run_dir``'s last checkpoint when there is one.
+    """
+    torch.manual_seed(cfg.seed)
+    agent, action_repeat = build_agent(cfg)
+    loss = make_loss(agent, seed=cfg.seed, **cfg.loss)
+    optimizer = SharedRMSprop(agent.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
+    run = Run(run_dir, cfg, agent, optimizer, action_repeat=action_repeat, trainer="batched")
+    if run.done:
+        return run.finish()
+
+    T = cfg.chunk_len
+    collector = make_collector(cfg, agent, stream=run.stream)
+    scale = T if cfg.loss_scale == "chunk_sum" else 1
+    params = [p for p in agent.parameters() if p.requires_grad]
+    try:
+        for data in collector:
+            data = data.reshape(-1, T)  # [rows, T]
+            steps_before = run.agent_steps
+            record_episodes(run, data, steps_before)
+            run.advance(data.numel())
+
+            lr = annealed_lr(cfg.lr, steps_before, cfg.total_steps) if cfg.anneal_lr else cfg.lr
+            set_lr(optimizer, lr)
+            losses = loss(data)
+            optimizer.zero_grad(set_to_none=True)
+            (CompositeLoss.total(losses) * scale).backward()
+            grad_norm = torch.nn.utils.clip_grad_norm_(params, cfg.max_grad_norm)
+            optimizer.step()
+            collector.update_policy_weights_()
+            run.updates += 1
+
+            if run.updates % cfg.log_every == 0 or run.done:
+                run.log({**loss_scalars(losses), "grad_norm": float(grad_norm), "lr": lr})
+            if run.done:
+                break
+            run.maybe_checkpoint()
+    finally:
+        collector.shutdown()
+    return run.finish()
+
+
+def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiSyncCollector | MultiAsyncCollector:
+    """TorchRL's multi-process collector over ``num_workers`` x ``envs_per_worker`` training envs.
+
+    A batch reshaped to ``[-1, cfg.chunk_len]`` is ``[rows, T]``: one row per env,
+    consecutive batches continuing each env's trajectory (and LSTM state).
+
+    Args:
+        cfg: the run's configuration.
+        agent: whose ``policy`` acts (workers keep a copy, refreshed by ``update_policy_weights_()``).
+        stream: the run's (re)start count, which seeds the envs.
+    """
+    workers, per_worker, T = resolve_workers(cfg.num_workers), cfg.envs_per_worker, cfg.chunk_len
+    transform = agent.make_transform()
+    env_fns = [
+        partial(make_serial_env, cfg.maze.name,
+                [env_seed(cfg.seed, stream, w * per_worker + i) for i in range(per_worker)],
+                cfg.maze.kwargs(), transform)
+        for w in range(workers)
+    ]
+    sync = cfg.collector == "sync"
+    collector_cls = MultiSyncCollector if sync else MultiAsyncCollector
+    kwargs: dict[str, Any] = {"cat_results": "stack"} if sync else {}
+    return collector_cls(
+        env_fns,
+        agent.policy,
+        # Sync: one batch holds every worker's rows; async: one worker's rows.
+        frames_per_batch=(workers if sync else 1) * per_worker * T,
+        total_frames=-1,
+        split_trajs=False,
+        # Workers keep a private copy and see new weights at update_policy_weights_(),
+        # so a chunk is collected by one version of the policy.
+        weight_sync_schemes={"policy": SharedMemWeightSyncScheme(atomic=True)},
+        **kwargs,
+    )

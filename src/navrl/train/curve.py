@@ -1,0 +1,167 @@
+"""The learning curve and its area (paper, appendix B; SPEC section 6).
+
+"The score for each point of a training curve is the average over all the
+episodes the model gets to finish in 5e4 environment steps" (appendix B): 5e4 env
+steps are 12,500 agent steps at action repeat 4. :class:`LearningCurve` bins
+finished episodes by the agent step at which they end, closes a window once
+training has passed its end, and appends the point to ``curve.csv``
+(``agent_steps, env_steps, episodes, mean_return``) as training goes.
+
+AUC. The paper does not define it; its Table 1 and Table 2 AUCs are below the
+final scores of the same runs and on the same scale (Static 1, Nav A3C+D2: AUC
+104.3, score 119), which fits the area under the curve divided by its length —
+the mean of the window means — and no unnormalised area (a sum over 2,000
+windows of 1e8 env steps would be in the hundred-thousands). So
+``auc = sum_w(mean_return_w * len_w) / sum_w(len_w)`` over the windows with at
+least one finished episode, ``len_w`` their length in agent steps (all equal but
+a partial last window). Windows without a finished episode are written with
+``episodes = 0`` and ``mean_return = nan`` and are left out of the AUC.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+logger = logging.getLogger(__name__)
+
+#: The paper's window: 5e4 env steps, i.e. 12,500 agent steps at action repeat 4.
+PAPER_WINDOW_ENV_STEPS = 50_000
+CURVE_COLUMNS = ("agent_steps", "env_steps", "episodes", "mean_return")
+
+
+@dataclass(frozen=True)
+class CurvePoint:
+    """One window of the curve: its end (in agent and env steps), episode count and mean return."""
+
+    agent_steps: int
+    env_steps: int
+    episodes: int
+    mean_return: float
+    length: int  # agent steps the window spans (all equal but a partial last one)
+
+
+class LearningCurve:
+    """Mean return of the episodes finished in each window of agent steps, written incrementally.
+
+    Args:
+        path: the ``curve.csv`` to append to (created with a header), or ``None``.
+        window: window length in agent steps (12,500 = the paper's 5e4 env steps).
+        action_repeat: env steps per agent step, for the ``env_steps`` column.
+    """
+
+    def __init__(self, path: str | Path | None = None, *, window: int = 12_500, action_repeat: int = 4) -> None:
+        if window <= 0:
+            raise ValueError(f"window must be a positive number of agent steps, got {window}")
+        self.path = None if path is None else Path(path)
+        self.window = int(window)
+        self.action_repeat = int(action_repeat)
+        self.points: list[CurvePoint] = []
+        self._start = 0  # agent step at which the open window starts
+        self._returns: list[float] = []  # episodes finished in the open window
+        self._finished = False
+
+    # ------------------------------------------------------------ recording
+    def add_episode(self, agent_step: int, episode_return: float) -> None:
+        """Records an episode that finished at ``agent_step`` (global count of agent steps).
+
+        An episode reported after its window closed (an asynchronous worker's late
+        report) counts in the open window.
+        """
+        self.advance(agent_step - 1)
+        self._returns.append(float(episode_return))
+
+    def advance(self, agent_steps: int) -> None:
+        """Closes (and writes) every window that ends at or before ``agent_steps``."""
+        while agent_steps >= self._start + self.window:
+            self._close(self._start + self.window)
+
+    def finish(self, agent_steps: int) -> None:
+        """Closes the windows up to ``agent_steps`` and a partial last window with episodes in it."""
+        self.advance(agent_steps)
+        if self._returns and agent_steps > self._start:
+            self._close(agent_steps)
+        self._finished = True
+
+    def _close(self, end: int) -> None:
+        n = len(self._returns)
+        mean = sum(self._returns) / n if n else math.nan
+        point = CurvePoint(end, end * self.action_repeat, n, mean, end - self._start)
+        self.points.append(point)
+        self._start, self._returns = end, []
+        self._write(point)
+        logger.info("curve: %d agent steps, %d episodes, mean return %.2f", end, n, mean)
+
+    def _write(self, point: CurvePoint) -> None:
+        if self.path is None:
+            return
+        new = not self.path.exists() or self.path.stat().st_size == 0
+        with self.path.open("a", newline="") as f:
+            writer = csv.writer(f)
+            if new:
+                writer.writerow(CURVE_COLUMNS)
+            writer.writerow([point.agent_steps, point.env_steps, point.episodes, f"{point.mean_return:.6g}"])
+
+    # ------------------------------------------------------------ metrics
+    @property
+    def auc(self) -> float:
+        """Area under the curve over its length (see the module docstring); nan without episodes."""
+        full = [p for p in self.points if p.episodes > 0]
+        total = sum(p.length for p in full)
+        return sum(p.mean_return * p.length for p in full) / total if total else math.nan
+
+    @property
+    def final_score(self) -> float:
+        """Mean return of the last window with a finished episode; nan without episodes."""
+        full = [p for p in self.points if p.episodes > 0]
+        return full[-1].mean_return if full else math.nan
+
+    # ------------------------------------------------------------ checkpointing
+    def state_dict(self) -> dict[str, Any]:
+        """Plain lists and numbers (loadable with ``torch.load(weights_only=True)``)."""
+        return {
+            "window": self.window,
+            "action_repeat": self.action_repeat,
+            "points": [list(asdict(p).values()) for p in self.points],
+            "start": self._start,
+            "returns": list(self._returns),
+        }
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Restores the curve; rewrites ``curve.csv`` to match it (dropping rows past the checkpoint)."""
+        if int(state["window"]) != self.window:
+            raise ValueError(f"checkpoint curve window {state['window']} != configured {self.window}")
+        self.action_repeat = int(state["action_repeat"])
+        self.points = [CurvePoint(int(a), int(e), int(n), float(m), int(ln)) for a, e, n, m, ln in state["points"]]
+        self._start = int(state["start"])
+        self._returns = [float(r) for r in state["returns"]]
+        if self.path is not None:
+            self.path.unlink(missing_ok=True)
+            for p in self.points:
+                self._write(p)
+
+
+def write_summary(path: str | Path, curve: LearningCurve, *, agent_steps: int, wall_s: float,
+                  **extra: Any) -> dict[str, Any]:
+    """Writes ``summary.json`` (``auc``, ``final_score``, ``agent_steps``, ``wall_s`` and ``extra``)."""
+    summary = {
+        "auc": _json_float(curve.auc),
+        "final_score": _json_float(curve.final_score),
+        "agent_steps": int(agent_steps),
+        "env_steps": int(agent_steps) * curve.action_repeat,
+        "wall_s": round(float(wall_s), 3),
+        "windows": len(curve.points),
+        "window_agent_steps": curve.window,
+        **extra,
+    }
+    Path(path).write_text(json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+def _json_float(x: float) -> float | None:
+    return None if math.isnan(x) else float(x)

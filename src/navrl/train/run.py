@@ -1,0 +1,211 @@
+"""A run directory and the pieces both trainers share (SPEC sections 4 and 8).
+
+:class:`Run` owns what a run leaves on disk — ``curve.csv``, ``summary.json``,
+``checkpoints/last.pt``, the TorchRL logger's scalars — and the counters; it
+resumes from the last checkpoint when there is one. :func:`make_train_env` builds
+one training env (the maze, the agent's ``InitTracker`` and recurrent-state
+primers, and a ``RewardSum`` for episode returns); it is a module-level function
+so collectors can pickle it into their worker processes.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import sys
+import time
+from functools import partial
+from pathlib import Path
+from typing import Any
+
+import torch
+from torchrl.envs import Compose, EnvBase, RewardSum, SerialEnv, Transform, TransformedEnv
+from torchrl.record.loggers import Logger, get_logger
+from tqdm import tqdm
+
+import navrl
+from navrl.models import Agent, make_agent
+from navrl.train.checkpoint import checkpoint_path, load_checkpoint, save_checkpoint, set_rng_state
+from navrl.train.config import TrainConfig
+from navrl.train.curve import LearningCurve, write_summary
+
+logger = logging.getLogger(__name__)
+
+EPISODE_RETURN = "episode_reward"  # RewardSum's default out key
+
+
+def make_train_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
+    """One env for training: ``make_env`` + the agent's transform + ``RewardSum``.
+
+    Args:
+        maze: registered name or layout path.
+        seed: the env's seed.
+        env_kwargs: ``make_env`` keywords.
+        transform: ``agent.make_transform()`` (cloned here, so one instance serves many envs).
+    """
+    env = navrl.make_env(maze, seed=seed, **env_kwargs)
+    parts = transform.transforms if isinstance(transform, Compose) else [transform]
+    return TransformedEnv(env, Compose(*[t.clone() for t in parts], RewardSum()))
+
+
+def make_serial_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
+    """``len(seeds)`` training envs stepped in one process (``SerialEnv``; SPEC 9: cheaper than ParallelEnv here)."""
+    if len(seeds) == 1:
+        return make_train_env(maze, seeds[0], env_kwargs, transform)
+    return SerialEnv(len(seeds), [partial(make_train_env, maze, s, env_kwargs, transform) for s in seeds])
+
+
+def env_seed(seed: int, stream: int, index: int) -> int:
+    """Seed of env ``index`` in the ``stream``-th (re)start of a run seeded ``seed``."""
+    return seed * 1_000_003 + stream * 10_007 + index
+
+
+def build_agent(cfg: TrainConfig) -> tuple[Agent, int]:
+    """The agent sized for the configured env, and the env's action repeat."""
+    probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.maze.kwargs())
+    try:
+        agent = make_agent(cfg.agent.name, probe, **cfg.agent.options)
+        return agent, probe.config.action_repeat
+    finally:
+        probe.close()
+
+
+def resolve_workers(n: int | None) -> int:
+    """``None`` -> the CPU count."""
+    return max(1, os.cpu_count() or 1) if n is None else int(n)
+
+
+class Run:
+    """The run directory, counters, curve, logger and checkpoints of one training run.
+
+    Args:
+        run_dir: where everything goes; resumed from ``checkpoints/last.pt`` if present.
+        cfg: the configuration (written to ``train_config.json``).
+        agent: the (learner's or shared) agent.
+        optimizer: its optimiser.
+        action_repeat: env steps per agent step, for the curve.
+        trainer: the trainer's name, stored in checkpoints.
+    """
+
+    def __init__(self, run_dir: str | Path, cfg: TrainConfig, agent: Agent, optimizer: torch.optim.Optimizer,
+                 *, action_repeat: int, trainer: str) -> None:
+        self.dir = Path(run_dir)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.cfg, self.agent, self.optimizer, self.trainer = cfg, agent, optimizer, trainer
+        self.curve = LearningCurve(self.dir / "curve.csv", window=cfg.curve_window, action_repeat=action_repeat)
+        self.agent_steps = 0
+        self.updates = 0
+        self.episodes = 0
+        self.stream = 0  # how many times this run has (re)started; seeds the envs
+        self.wall_s = 0.0
+        self._last_checkpoint = 0
+        self.resumed = self._maybe_resume()
+        (self.dir / "train_config.json").write_text(json.dumps(cfg.to_dict(), indent=2, default=str) + "\n")
+        self.logger = self._make_logger()
+        self._t0 = time.monotonic()
+        self._bar = tqdm(total=cfg.total_steps, initial=min(self.agent_steps, cfg.total_steps), unit="step",
+                         desc=f"{trainer} {cfg.agent.name}@{cfg.maze.name}", disable=not cfg.progress,
+                         dynamic_ncols=True, file=sys.stderr, smoothing=0.1)
+
+    # ------------------------------------------------------------ resume
+    def _maybe_resume(self) -> bool:
+        path = checkpoint_path(self.dir)
+        if not path.exists():
+            return False
+        payload = load_checkpoint(path, agent=self.agent)
+        self.agent.load_state_dict(payload["model"])
+        self.optimizer.load_state_dict(payload["optimizer"])
+        c = payload["counters"]
+        self.agent_steps, self.updates, self.episodes = c["agent_steps"], c["updates"], c["episodes"]
+        self.stream = c.get("stream", 0) + 1
+        self.wall_s = float(payload["extra"].get("wall_s", 0.0))
+        self._last_checkpoint = self.agent_steps
+        self.curve.load_state_dict(payload["curve"])
+        set_rng_state(payload["rng"])
+        logger.info("resumed %s at %d agent steps (%d updates)", path, self.agent_steps, self.updates)
+        return True
+
+    @property
+    def done(self) -> bool:
+        return self.agent_steps >= self.cfg.total_steps
+
+    def _make_logger(self) -> Logger | None:
+        kind = self.cfg.logger
+        if not kind:
+            return None
+        options = dict(self.cfg.logger_options)
+        if kind in ("csv", "tensorboard"):
+            options.setdefault("log_dir", str(self.dir / "logs"))
+        return get_logger(kind, logger_name=str(self.dir / "logs"), experiment_name="train", **options)
+
+    # ------------------------------------------------------------ recording
+    def add_episode(self, agent_step: int, episode_return: float) -> None:
+        self.curve.add_episode(agent_step, episode_return)
+        self.episodes += 1
+
+    def advance(self, steps: int) -> None:
+        """Counts ``steps`` more agent steps (all envs together)."""
+        self.agent_steps += steps
+        self.curve.advance(self.agent_steps)
+        self._bar.update(max(0, min(steps, self.cfg.total_steps - self._bar.n)))
+
+    def log(self, scalars: dict[str, float]) -> None:
+        """Writes scalars (every loss term and diagnostic) to the logger, at the current agent step."""
+        elapsed = self.elapsed
+        scalars = {**scalars, "agent_steps_per_s": self.agent_steps / max(elapsed, 1e-9),
+                   "episodes": float(self.episodes)}
+        if self.logger is not None:
+            for name, value in scalars.items():
+                self.logger.log_scalar(name, float(value), step=self.agent_steps)
+        self._bar.set_postfix(ret=f"{self.curve.final_score:.1f}", refresh=False)
+
+    @property
+    def elapsed(self) -> float:
+        return self.wall_s + time.monotonic() - self._t0
+
+    def maybe_checkpoint(self, *, force: bool = False) -> None:
+        if force or self.agent_steps - self._last_checkpoint >= self.cfg.checkpoint_every:
+            self.checkpoint()
+
+    def checkpoint(self) -> Path:
+        self._last_checkpoint = self.agent_steps
+        counters = {"agent_steps": self.agent_steps, "updates": self.updates, "episodes": self.episodes,
+                    "stream": self.stream}
+        return save_checkpoint(checkpoint_path(self.dir), agent=self.agent, optimizer=self.optimizer,
+                               counters=counters, curve=self.curve.state_dict(),
+                               extra={"trainer": self.trainer, "wall_s": self.elapsed})
+
+    def finish(self) -> dict[str, Any]:
+        """Final checkpoint (before the partial last window is closed, so a resume continues it) and summary."""
+        self.checkpoint()
+        self.curve.finish(self.agent_steps)
+        self._bar.close()
+        if self.logger is not None and hasattr(self.logger, "experiment") and hasattr(self.logger.experiment, "save"):
+            self.logger.experiment.save()
+        summary = write_summary(self.dir / "summary.json", self.curve, agent_steps=self.agent_steps,
+                                wall_s=self.elapsed, trainer=self.trainer, agent=self.cfg.agent.name,
+                                maze=self.cfg.maze.name, updates=self.updates, episodes=self.episodes)
+        logger.info("finished: %s", summary)
+        return summary
+
+
+def record_episodes(run: Run, data: Any, steps_before: int) -> None:
+    """Adds the episodes that end in a ``[rows, T]`` chunk to the curve.
+
+    Step ``t`` of the chunk (all rows together) ends at agent step
+    ``steps_before + rows * (t + 1)``.
+    """
+    done = data.get(("next", "done")).squeeze(-1)
+    if not done.any():
+        return
+    rows = done.shape[0]
+    returns = data.get(("next", EPISODE_RETURN)).squeeze(-1)
+    for r, t in done.nonzero().tolist():
+        run.add_episode(steps_before + rows * (t + 1), float(returns[r, t]))
+
+
+def loss_scalars(losses: Any) -> dict[str, float]:
+    """Every scalar entry of a loss output (``loss_*`` terms and diagnostics)."""
+    return {k: float(v.detach()) for k, v in losses.items() if v.numel() == 1}
+

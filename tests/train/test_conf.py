@@ -1,0 +1,67 @@
+"""The Hydra config tree composes for every maze x agent pair and maps onto TrainConfig (SPEC section 5)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+from hydra.errors import ConfigCompositionException
+from omegaconf import OmegaConf
+
+import navrl
+from navrl.envs.registry import maze_names
+from navrl.models import AGENTS
+from navrl.train import TrainConfig, from_conf
+
+CONF = Path(navrl.__file__).parent / "conf"
+
+
+@pytest.fixture(scope="module")
+def hydra_conf():
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        yield
+    GlobalHydra.instance().clear()
+
+
+def _train_config(overrides: list[str]) -> TrainConfig:
+    conf = compose(config_name="config", overrides=overrides)
+    return from_conf(OmegaConf.to_container(conf, resolve=True))
+
+
+def test_groups_cover_every_maze_and_agent() -> None:
+    assert sorted(p.stem for p in (CONF / "maze").glob("*.yaml")) == sorted(maze_names())
+    assert sorted(p.stem for p in (CONF / "agent").glob("*.yaml")) == sorted(AGENTS)
+    assert {p.stem for p in (CONF / "trainer").glob("*.yaml")} == {"a3c", "batched"}
+    assert {"csv", "tensorboard", "wandb", "mlflow"} <= {p.stem for p in (CONF / "logger").glob("*.yaml")}
+
+
+@pytest.mark.parametrize("maze", maze_names())
+def test_every_maze_agent_pair_composes(hydra_conf, maze: str) -> None:
+    for agent in AGENTS:
+        cfg = _train_config([f"maze={maze}", f"agent={agent}", "trainer=a3c"])
+        assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == (maze, agent, "a3c")
+        assert cfg.maze.kwargs()["width"] == 84 and "episode_steps" not in cfg.maze.kwargs()
+        assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False}
+
+
+def test_defaults_and_overrides(hydra_conf) -> None:
+    cfg = _train_config(["trainer.total_steps=1234", "loss.beta_d2=3.33", "logger=tensorboard",
+                         "maze.options.width=32"])
+    assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == ("tiny", "nav_a3c", "batched")
+    assert cfg.total_steps == 1234 and cfg.loss["beta_d2"] == 3.33 and cfg.logger == "tensorboard"
+    assert cfg.maze.kwargs()["width"] == 32 and cfg.chunk_len == 20 and cfg.max_grad_norm == 40.0
+    assert isinstance(cfg.lr, float) and cfg.rmsprop_eps == 1e-5
+    a3c = _train_config(["trainer=a3c"])
+    assert (a3c.chunk_len, a3c.lr, a3c.rmsprop_eps, a3c.num_workers) == (50, 2e-4, 0.1, None)
+    proc = _train_config(["maze=procedural"])
+    assert proc.maze.kwargs()["size"] == (5, 10)
+
+
+def test_wrong_group_value_lists_choices(hydra_conf) -> None:
+    with pytest.raises(ConfigCompositionException, match="nav_a3c_d2"):
+        compose(config_name="config", overrides=["agent=nav_a3c_dd"])
+    with pytest.raises(ConfigCompositionException):
+        compose(config_name="config", overrides=["trainer.no_such_key=1"])

@@ -1,0 +1,85 @@
+"""The learning curve's windows and AUC, and checkpoint round trips and errors."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+
+import pytest
+import torch
+
+from navrl.train.checkpoint import CheckpointError, load_checkpoint, save_checkpoint, set_rng_state
+from navrl.train.curve import LearningCurve, write_summary
+from navrl.train.optim import SharedRMSprop
+
+
+def test_curve_windows_auc_and_csv(tmp_path) -> None:
+    curve = LearningCurve(tmp_path / "curve.csv", window=100, action_repeat=4)
+    curve.add_episode(50, 2.0)
+    curve.add_episode(100, 4.0)  # ends exactly at the window's end: first window
+    curve.add_episode(150, 10.0)
+    curve.advance(350)  # closes (100, 200] and the empty (200, 300]
+    curve.add_episode(380, 20.0)
+    curve.finish(350 + 50)  # partial last window (300, 400] of length 100
+    rows = list(csv.DictReader((tmp_path / "curve.csv").open()))
+    assert [r["agent_steps"] for r in rows] == ["100", "200", "300", "400"]
+    assert [r["env_steps"] for r in rows] == ["400", "800", "1200", "1600"]
+    assert [int(r["episodes"]) for r in rows] == [2, 1, 0, 1]
+    assert float(rows[0]["mean_return"]) == 3.0 and math.isnan(float(rows[2]["mean_return"]))
+    assert curve.auc == pytest.approx((3 + 10 + 20) / 3)
+    assert curve.final_score == 20.0
+    summary = write_summary(tmp_path / "summary.json", curve, agent_steps=400, wall_s=1.5)
+    on_disk = json.loads((tmp_path / "summary.json").read_text())
+    assert on_disk == summary and on_disk["auc"] == pytest.approx(11.0)
+
+
+def test_partial_window_weighs_by_length() -> None:
+    curve = LearningCurve(window=100)
+    curve.add_episode(10, 0.0)
+    curve.add_episode(120, 30.0)
+    curve.finish(150)
+    assert curve.auc == pytest.approx((0 * 100 + 30 * 50) / 150)
+
+
+def test_curve_state_round_trip_rewrites_csv(tmp_path) -> None:
+    a = LearningCurve(tmp_path / "curve.csv", window=10)
+    for step in range(1, 36, 5):
+        a.add_episode(step, float(step))
+    state = a.state_dict()
+    a.add_episode(45, 1.0)  # written after the "checkpoint": must disappear on resume
+    b = LearningCurve(tmp_path / "curve.csv", window=10)
+    b.load_state_dict(state)
+    assert len(list(csv.DictReader((tmp_path / "curve.csv").open()))) == 3
+    b.finish(40)
+    assert b.points[-1].episodes == 1 and b.points[-1].mean_return == 31.0
+
+
+class _Agent(torch.nn.Linear):
+    def __init__(self, name: str) -> None:
+        super().__init__(3, 2)
+        self.name = name
+
+
+def test_checkpoint_round_trip_and_errors(tmp_path) -> None:
+    agent = _Agent("nav_a3c")
+    opt = SharedRMSprop(agent.parameters(), lr=1e-3)
+    agent(torch.ones(3)).sum().backward()
+    opt.step()
+    path = save_checkpoint(tmp_path / "ck" / "last.pt", agent=agent, optimizer=opt,
+                           counters={"agent_steps": 123}, curve=LearningCurve(window=5).state_dict())
+    assert not list(path.parent.glob("*.tmp"))
+    expected_next = torch.rand(3)
+    payload = load_checkpoint(path, agent=agent)
+    assert payload["counters"]["agent_steps"] == 123
+    assert torch.equal(payload["model"]["weight"], agent.weight)
+    set_rng_state(payload["rng"])
+    assert torch.equal(torch.rand(3), expected_next)
+    with pytest.raises(CheckpointError, match="written for agent 'nav_a3c'"):
+        load_checkpoint(path, agent=_Agent("ff_a3c"))
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(path.read_bytes()[:100])
+    with pytest.raises(CheckpointError, match="corrupt"):
+        load_checkpoint(bad)
+    with pytest.raises(FileNotFoundError):
+        load_checkpoint(tmp_path / "missing.pt")
