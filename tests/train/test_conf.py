@@ -2,26 +2,26 @@
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
+from hydra import compose, initialize_config_module
 from hydra.core.global_hydra import GlobalHydra
 from hydra.errors import ConfigCompositionException
 from omegaconf import OmegaConf
 
-import navrl
 from navrl.envs.registry import maze_names
 from navrl.models import AGENTS
 from navrl.train import TrainConfig, from_conf
 
-CONF = Path(navrl.__file__).parent / "conf"
+CONF = Path(str(resources.files("navrl.conf")))
 
 
 @pytest.fixture(scope="module")
 def hydra_conf():
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+    with initialize_config_module(config_module="navrl.conf", version_base="1.3"):
         yield
     GlobalHydra.instance().clear()
 

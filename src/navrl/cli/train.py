@@ -21,7 +21,7 @@ from navrl.train import from_conf, train
 logger = logging.getLogger(__name__)
 
 
-@hydra.main(version_base="1.3", config_path="../conf", config_name="config")
+@hydra.main(version_base="1.3", config_path="pkg://navrl.conf", config_name="config")
 def main(conf: DictConfig) -> float:
     """Trains and returns the AUC (nan when no episode finished)."""
     cfg = from_conf(OmegaConf.to_container(conf, resolve=True))
