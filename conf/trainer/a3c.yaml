@@ -5,6 +5,7 @@ total_steps: 100000
 chunk_len: 50          # paper: 50 or 75
 lr: 2e-4               # paper's range [1e-4, 5e-4]
 anneal_lr: true
+optimizer: rmsprop     # rmsprop (A3C's shared RMSProp) or adam (batched only)
 rmsprop_alpha: 0.99
 rmsprop_eps: 0.1
 max_grad_norm: 40.0

@@ -65,3 +65,11 @@ def test_wrong_group_value_lists_choices(hydra_conf) -> None:
         compose(config_name="config", overrides=["agent=nav_a3c_dd"])
     with pytest.raises(ConfigCompositionException):
         compose(config_name="config", overrides=["trainer.no_such_key=1"])
+
+
+def test_optimizer_choice_is_validated() -> None:
+    assert TrainConfig(optimizer="adam").optimizer == "adam"
+    with pytest.raises(ValueError, match="optimizer must be 'rmsprop' or 'adam'"):
+        TrainConfig(optimizer="sgd")
+    with pytest.raises(ValueError, match="a3c shares RMSProp"):
+        TrainConfig(trainer="a3c", optimizer="adam")

@@ -28,11 +28,11 @@ def _rows(path) -> list[dict[str, str]]:
     return list(csv.DictReader(path.open()))
 
 
-@pytest.mark.parametrize("trainer", ["batched", "a3c"])
-def test_train_then_resume(tmp_path, trainer: str) -> None:
+@pytest.mark.parametrize("trainer, optimizer", [("batched", "rmsprop"), ("a3c", "rmsprop"), ("batched", "adam")])
+def test_train_then_resume(tmp_path, trainer: str, optimizer: str) -> None:
     torch.manual_seed(0)
     initial = build_agent(_config(trainer, 1))[0].state_dict()
-    summary = train(_config(trainer, 240), tmp_path)
+    summary = train(_config(trainer, 240, optimizer=optimizer), tmp_path)
     assert summary["agent_steps"] >= 240 and summary["updates"] > 0 and summary["episodes"] > 0
     saved = load_checkpoint(checkpoint_path(tmp_path))
     assert saved["counters"]["agent_steps"] == summary["agent_steps"]
@@ -46,7 +46,7 @@ def test_train_then_resume(tmp_path, trainer: str) -> None:
     assert (tmp_path / "logs" / "train" / "scalars" / "loss_objective.csv").exists()
 
     first = summary["agent_steps"]
-    resumed = train(_config(trainer, 480), tmp_path)
+    resumed = train(_config(trainer, 480, optimizer=optimizer), tmp_path)
     assert resumed["agent_steps"] >= 480 and resumed["updates"] > summary["updates"]
     again = load_checkpoint(checkpoint_path(tmp_path))
     assert again["counters"]["agent_steps"] == resumed["agent_steps"] > first

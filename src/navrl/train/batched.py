@@ -49,7 +49,10 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     torch.manual_seed(cfg.seed)
     agent, action_repeat = build_agent(cfg)
     loss = make_loss(agent, seed=cfg.seed, **cfg.loss)
-    optimizer = SharedRMSprop(agent.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
+    if cfg.optimizer == "adam":
+        optimizer = torch.optim.Adam(agent.parameters(), lr=cfg.lr, eps=cfg.rmsprop_eps)
+    else:
+        optimizer = SharedRMSprop(agent.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
     run = Run(run_dir, cfg, agent, optimizer, action_repeat=action_repeat, trainer="batched")
     if run.done:
         return run.finish()

@@ -60,6 +60,8 @@ class TrainConfig:
             tuned for; ``"mean"`` leaves it.
         num_workers: collector processes (batched) or A3C workers; ``None`` = CPU count.
         envs_per_worker: envs stepped together by one collector process (batched only).
+        optimizer: ``"rmsprop"`` (A3C's shared RMSProp) or ``"adam"`` (torch's Adam,
+            batched only; ``rmsprop_eps`` is then Adam's epsilon).
         collector: ``"sync"`` (``MultiSyncCollector``, on-policy) or ``"async"`` (batched only).
         loss: ``navrl.objectives.make_loss`` keywords (gamma, entropy_coeff, beta_d1, ...).
         seed: everything derives from it.
@@ -79,6 +81,7 @@ class TrainConfig:
     chunk_len: int = 50
     lr: float = 2e-4
     anneal_lr: bool = True
+    optimizer: Literal["rmsprop", "adam"] = "rmsprop"
     rmsprop_alpha: float = 0.99
     rmsprop_eps: float = 0.1
     max_grad_norm: float = 40.0
@@ -109,6 +112,10 @@ class TrainConfig:
             raise ValueError(f"loss_scale must be 'chunk_sum' or 'mean', got {self.loss_scale!r}")
         if self.device != "cpu":
             raise NotImplementedError(f"device {self.device!r}: only the CPU learner is implemented so far")
+        if self.optimizer not in ("rmsprop", "adam"):
+            raise ValueError(f"optimizer must be 'rmsprop' or 'adam', got {self.optimizer!r}")
+        if self.optimizer == "adam" and self.trainer == "a3c":
+            raise ValueError("optimizer=adam is for trainer=batched; a3c shares RMSProp statistics across workers")
         if self.collector not in ("sync", "async"):
             raise ValueError(f"collector must be 'sync' or 'async', got {self.collector!r}")
 
