@@ -1,0 +1,110 @@
+"""Learning benchmark (issue 4): does training rise clearly above a random policy?
+
+``python benchmarks/learning.py [--seeds 0,1] [--agents a,b] [--out DIR] [OVERRIDES...]``
+trains each agent (default Nav A3C+D2, Nav A3C, FF A3C) and seed as ``navrl-train
+agent=A seed=S OVERRIDES...`` would (default ``maze=tiny trainer=batched
+trainer.total_steps=250000``), measures a uniform-random policy's
+return on the same maze, and writes under ``--out`` (default ``benchmarks/results/
+learning``): one run directory per agent and seed (curve.csv, summary.json, ...),
+``learning.json`` (every run's AUC, final score and curve, and the random baseline)
+and ``learning.png`` (the curves against the random return). Budgets: at about 450
+agent steps/s here, 6 runs of 250k steps take about an hour.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import torch  # noqa: E402
+from hydra import compose, initialize_config_module  # noqa: E402
+from omegaconf import OmegaConf  # noqa: E402
+
+import navrl  # noqa: E402
+from navrl import keys  # noqa: E402
+from navrl.train import TrainConfig, from_conf, train  # noqa: E402
+
+AGENTS = ("nav_a3c_d2", "nav_a3c", "ff_a3c")
+
+
+def random_return(maze: str, episodes: int, *, seed: int = 0, **env_kwargs) -> float:
+    """Mean return per episode of uniform-random actions."""
+    env = navrl.make_env(maze, seed=seed, **env_kwargs)
+    torch.manual_seed(seed)
+    steps = episodes * math.ceil(env.episode_steps / env.config.action_repeat)
+    data = env.rollout(steps, break_when_any_done=False)
+    env.close()
+    n = int(data["next", keys.DONE].sum())
+    return float(data["next", keys.REWARD].sum()) / max(n, 1)
+
+
+def train_config(agent: str, seed: int, overrides: list[str]) -> TrainConfig:
+    """The config ``navrl-train agent=AGENT seed=SEED OVERRIDES...`` would run."""
+    with initialize_config_module(config_module="navrl.conf", version_base="1.3"):
+        conf = compose(config_name="config", overrides=[f"agent={agent}", f"seed={seed}", "progress=false",
+                                                        *overrides])
+    return from_conf(OmegaConf.to_container(conf, resolve=True))
+
+
+def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] = (0, 1),
+        overrides: tuple[str, ...] = ("maze=tiny", "trainer=batched", "trainer.total_steps=250000")) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    probe = train_config(agents[0], seeds[0], list(overrides))
+    result: dict = {
+        "maze": probe.maze.name, "steps": probe.total_steps, "window": probe.curve_window,
+        "overrides": list(overrides),
+        "random_return": random_return(probe.maze.name, 20, **probe.maze.kwargs()), "runs": [],
+    }
+    for agent in agents:
+        for seed in seeds:
+            cfg = train_config(agent, seed, list(overrides))
+            run_dir = out / f"{agent}-seed{seed}"
+            summary = train(cfg, run_dir)
+            with (run_dir / "curve.csv").open() as f:
+                curve = [(int(r["agent_steps"]), float(r["mean_return"])) for r in csv.DictReader(f)]
+            result["runs"].append({"agent": agent, "seed": seed, "auc": summary["auc"],
+                                   "final_score": summary["final_score"], "wall_s": summary["wall_s"],
+                                   "curve": curve})
+    (out / "learning.json").write_text(json.dumps(result, indent=2) + "\n")
+    plot(result, out / "learning.png")
+    return result
+
+
+def plot(result: dict, path: Path) -> None:
+    fig, ax = plt.subplots(figsize=(7, 4), dpi=120)
+    colours = dict(zip(AGENTS, ("tab:red", "tab:orange", "tab:blue")))
+    for r in result["runs"]:
+        xs, ys = zip(*r["curve"]) if r["curve"] else ((), ())
+        auc = "n/a" if r["auc"] is None or math.isnan(r["auc"]) else f"{r['auc']:.1f}"
+        ax.plot(xs, ys, color=colours.get(r["agent"], "grey"), alpha=0.8,
+                label=f"{r['agent']} seed {r['seed']} (AUC {auc})")
+    ax.axhline(result["random_return"], color="black", linestyle="--", label="uniform random")
+    ax.set_xlabel("agent steps")
+    ax.set_ylabel(f"mean return per episode (windows of {result['window']} steps)")
+    ax.set_title(f"learning on {result['maze']}")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/learning"))
+    parser.add_argument("--agents", default=",".join(AGENTS), help="comma-separated agent names")
+    parser.add_argument("--seeds", default="0,1", help="comma-separated seeds")
+    parser.add_argument("overrides", nargs="*", default=["maze=tiny", "trainer=batched", "trainer.total_steps=250000"],
+                        help="navrl-train overrides, e.g. trainer.optimizer=adam loss.entropy_coeff=1e-2")
+    args = parser.parse_args()
+    res = run(args.out, agents=tuple(args.agents.split(",")), seeds=tuple(int(x) for x in args.seeds.split(",")),
+              overrides=tuple(args.overrides))
+    print(json.dumps({k: v for k, v in res.items() if k != "runs"}, indent=2))
+    for r in res["runs"]:
+        print(r["agent"], r["seed"], "auc", r["auc"], "final", r["final_score"])
