@@ -42,7 +42,7 @@ def drive(env: MazeEnv, controller: ShortestPathController) -> dict:
 
 
 # (maze, agent steps, goals at least). The controller's counts at seed 0 are about
-# twice these: tiny 16 / 600 steps, static_small 6 / 900, random_goal_small 5 / 600,
+# twice these: tiny 26 / 600 steps, static_small 6 / 900, random_goal_small 5 / 600,
 # random_goal_large 3 / 900, i_maze 5 / 600, static_large 4 / 1200 (11 / 2700).
 GOAL_MAZES = [
     ("tiny", 300, 6),

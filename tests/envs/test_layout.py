@@ -148,16 +148,17 @@ def test_stairway_to_melon_order_along_the_corridor():
     assert not layout.reachable_from(layout.spawns[0])[decor_row, decor_col]
 
 
-def test_tiny_is_small_and_its_goal_is_in_view_from_most_squares():
+def test_tiny_is_a_small_cross_with_the_goal_in_view_from_every_square():
     layout = maze("tiny")
     assert layout.episode_steps == 1200
-    assert 18 <= len(layout.floor) <= 30
-    assert layout.goals == [(2, 6)]
-    assert len(layout.spawns) == 3
+    assert len(layout.floor) == 17
+    assert layout.goals == [(5, 5)]  # the junction
+    assert sorted(layout.spawns) == sorted(sq for sq in layout.floor if sq != (5, 5))
     (goal,) = layout.goals
-    in_view = [visible(layout, square, goal) for square in layout.floor]
-    assert np.mean(in_view) >= 0.5
-    assert not all(in_view)  # the internal wall still hides it from somewhere
+    assert all(visible(layout, square, goal) for square in layout.floor)
+    # each arm has its own colour region
+    arms = {(2, 5): "north", (5, 2): "west", (5, 8): "east", (8, 5): "south"}
+    assert len({int(layout.regions[sq]) for sq in arms}) == 4
 
 
 # -- grid <-> world ---------------------------------------------------------------------
@@ -178,12 +179,12 @@ def test_world_and_square_round_trip(name):
 
 
 def test_to_world_puts_the_top_row_at_high_y():
-    layout = maze("tiny")  # 6 x 9
-    assert layout.to_world(0, 0) == (0.5, 5.5)
-    assert layout.to_world(5, 8) == (8.5, 0.5)
+    layout = maze("tiny")  # 11 x 11
+    assert layout.to_world(0, 0) == (0.5, 10.5)
+    assert layout.to_world(10, 8) == (8.5, 0.5)
     assert layout.to_square(-3.0, 100.0) == (0, 0)  # clamped
-    assert layout.to_square(100.0, -3.0) == (5, 8)
-    assert layout.cell_index(2, 6) == 2 * 9 + 6
+    assert layout.to_square(100.0, -3.0) == (10, 10)
+    assert layout.cell_index(2, 6) == 2 * 11 + 6
 
 
 @pytest.mark.parametrize("name", ["static_small", "static_large", "i_maze"])
@@ -202,9 +203,9 @@ def test_position_class_at_known_points():
     assert layout.position_class(10.5, 5.5) == 25  # centre: class row 2, column 5
     assert layout.position_class(2.09, 11.0) == 0 and layout.position_class(2.11, 11.0) == 1
     assert layout.position_class(-5.0, 50.0) == 0 and layout.position_class(50.0, -5.0) == 49
-    tiny = maze("tiny")  # even shape: one class per square
-    assert tiny.position_grid == (6, 9)
-    assert tiny.position_class(*tiny.to_world(2, 6)) == tiny.cell_index(2, 6) == 24
+    even = parse_layout("######\n#P...#\n#...G#\n######")  # even shape: one class per square
+    assert even.position_grid == (4, 6)
+    assert even.position_class(*even.to_world(2, 4)) == even.cell_index(2, 4) == 16
 
 
 # -- parsing details --------------------------------------------------------------------
@@ -236,7 +237,7 @@ def test_metadata_values():
 
 
 def test_default_regions_tile_the_maze_three_by_three():
-    regions = maze("tiny").regions  # no variations grid
+    regions = parse_layout("#########\n#P.....G#\n#.......#\n#.......#\n#########").regions  # no variations grid
     assert sorted(np.unique(regions).tolist()) == list(range(9))
     assert regions[0, 0] == 0 and regions[0, -1] == 2 and regions[-1, 0] == 6 and regions[-1, -1] == 8
 
