@@ -6,7 +6,9 @@ often), and the element names the env looks up stay plain (``agent``, ``eye``,
 ``goal``, ``fruit_3``) instead of dm_control's ``model/``-scoped names.
 
 Rendering is tuned for speed on software EGL (SPEC section 9): no MSAA, no shadows,
-no lights besides the headlight, wall squares merged into few boxes per region.
+no lights besides the headlight, wall squares merged into few boxes per region, and
+the sky a flat emissive ceiling rather than a skybox (the skybox cost about 10 % of
+the agent step: 704 -> 778 agent steps/s on static_small).
 """
 
 from __future__ import annotations
@@ -20,6 +22,8 @@ from navrl.envs.layout import Layout
 
 WALL_HEIGHT = 1.0
 EYE_HEIGHT = 0.5
+SKY_HEIGHT = 2.0  # the ceiling that draws the sky: above the walls and the melons on them
+SKY_RGBA = "0.45 0.58 0.78 1"
 AGENT_RADIUS = 0.25
 AGENT_MASS = 1.0
 
@@ -140,12 +144,14 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     # frame time on software EGL.
     ET.SubElement(visual, "quality", shadowsize="0", offsamples="0", numquads="1")
     ET.SubElement(visual, "headlight", ambient="0.55 0.55 0.55", diffuse="0.45 0.45 0.45", specular="0 0 0")
-    ET.SubElement(visual, "map", znear="0.02", zfar="60")
-    ET.SubElement(visual, "rgba", haze="0.5 0.6 0.7 1")
+    # zfar: a view ray grazing the top of a far wall meets the sky ceiling at up to
+    # (SKY_HEIGHT - EYE) / (WALL_HEIGHT - EYE) = 3 times that wall's distance.
+    ET.SubElement(visual, "map", znear="0.02", zfar="150")
 
     asset = ET.SubElement(root, "asset")
-    ET.SubElement(asset, "texture", name="sky", type="skybox", builtin="gradient",
-                  rgb1="0.55 0.7 0.9", rgb2="0.15 0.2 0.35", width="32", height="32")
+    # Emission 0.45 plus the headlight's ambient 0.55 shows the sky at exactly SKY_RGBA
+    # (the headlight's diffuse term is zero on a surface facing down at a level camera).
+    ET.SubElement(asset, "material", name="sky", rgba=SKY_RGBA, emission="0.45", specular="0")
     ET.SubElement(asset, "texture", name="floor", type="cube", builtin="checker",
                   rgb1="0.50 0.46 0.41", rgb2="0.34 0.31 0.28", width="64", height="64",
                   mark="random", random="0.08", markrgb="0.2 0.18 0.16")
@@ -168,6 +174,10 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     ET.SubElement(world, "geom", name="floor", type="box", material="floor",
                   size=f"{n_cols / 2} {n_rows / 2} 0.01", pos=f"{n_cols / 2} {n_rows / 2} -0.01",
                   contype="0", conaffinity="0", group=str(WALL_GROUP))
+    # Not in WALL_GROUP: depth rays see walls only (a ray over the walls reads "far").
+    ET.SubElement(world, "geom", name="sky", type="box", material="sky", size="200 200 0.01",
+                  pos=f"{n_cols / 2} {n_rows / 2} {SKY_HEIGHT}", contype="0", conaffinity="0",
+                  group=str(PROP_GROUP))
     for i, (r, c, h, w, region) in enumerate(wall_boxes(layout)):
         x = c + w / 2
         y = n_rows - r - h / 2
