@@ -40,6 +40,17 @@ def test_partial_window_weighs_by_length() -> None:
     curve.add_episode(120, 30.0)
     curve.finish(150)
     assert curve.auc == pytest.approx((0 * 100 + 30 * 50) / 150)
+    assert curve.final_score == 30.0  # half a window counts as a score
+
+
+def test_a_short_partial_last_window_is_not_the_final_score() -> None:
+    curve = LearningCurve(window=100)
+    curve.add_episode(50, 10.0)
+    curve.add_episode(105, 90.0)  # 3 agent steps into the window (100, 200]
+    curve.finish(108)
+    assert [p.agent_steps for p in curve.points] == [100, 108]
+    assert curve.final_score == 10.0
+    assert curve.auc == pytest.approx((10 * 100 + 90 * 8) / 108)
 
 
 def test_curve_state_round_trip_rewrites_csv(tmp_path) -> None:

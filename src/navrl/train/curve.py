@@ -117,9 +117,17 @@ class LearningCurve:
 
     @property
     def final_score(self) -> float:
-        """Mean return of the last window with a finished episode; nan without episodes."""
+        """Mean return of the last window with a finished episode; nan without episodes.
+
+        A partial last window shorter than half a window (a batched run overshoots
+        its budget by up to one batch) is passed over for the window before it: a
+        few episodes in 80 steps are not a score.
+        """
         full = [p for p in self.points if p.episodes > 0]
-        return full[-1].mean_return if full else math.nan
+        if not full:
+            return math.nan
+        long_enough = [p for p in full if 2 * p.length >= self.window]
+        return (long_enough or full)[-1].mean_return
 
     # ------------------------------------------------------------ checkpointing
     def state_dict(self) -> dict[str, Any]:
