@@ -75,3 +75,25 @@ def test_collector_chunks_carry_recurrent_state() -> None:
     t = int(b["next", "done"][0].squeeze(-1).nonzero()[0])
     assert b["is_init"][0, t + 1].all() and not b["is_init"][0, t].any()
     assert b["recurrent_state_h2"][0, t + 1].abs().sum() == 0
+
+
+def test_learner_device_choice_and_parameter_copy() -> None:
+    from navrl.train.batched import copy_parameters, learner_device
+
+    assert learner_device("cpu") == torch.device("cpu")
+    assert learner_device("auto").type == ("cuda" if torch.cuda.is_available() else "cpu")
+    if not torch.cuda.is_available():
+        with pytest.raises(RuntimeError, match="trainer.device=cpu"):
+            learner_device("cuda")
+    with pytest.raises(ValueError, match="not a torch device"):
+        TrainConfig(device="gpu0")
+    with pytest.raises(ValueError, match="a3c's Hogwild"):
+        TrainConfig(trainer="a3c", device="cuda")
+    # The learner -> workers copy: every parameter and buffer, in place.
+    agent, _ = build_agent(_config("batched", 100))
+    other, _ = build_agent(_config("batched", 100))
+    before = [p.data_ptr() for p in other.parameters()]
+    copy_parameters(agent, other)
+    assert [p.data_ptr() for p in other.parameters()] == before
+    for a, b in zip(agent.state_dict().values(), other.state_dict().values()):
+        assert torch.equal(a, b)

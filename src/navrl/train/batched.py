@@ -10,12 +10,17 @@ under ``"next"`` and moved to the root by the collector) runs on across chunk
 boundaries and is zeroed by the primer at a reset, where ``InitTracker`` marks
 ``is_init``. The learner sees the batch as ``[rows, chunk_len]`` and applies the
 same composed loss as A3C: one update per batch, the gradient norm clipped, the
-shared RMSProp with the learning rate annealed linearly to zero.
+optimiser's learning rate annealed linearly to zero.
+
+With ``device`` other than the CPU the learner is a copy of the agent on that
+device: each batch moves there for the update, and the new parameters are copied
+back into the CPU agent whose shared weights the collector workers act with.
 """
 
 from __future__ import annotations
 
 import logging
+import copy
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -47,23 +52,26 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     Resumes from ``run_dir``'s last checkpoint when there is one.
     """
     torch.manual_seed(cfg.seed)
+    device = learner_device(cfg.device)
     agent, action_repeat = build_agent(cfg)
-    loss = make_loss(agent, seed=cfg.seed, **cfg.loss)
+    learner = agent if device.type == "cpu" else copy.deepcopy(agent).to(device)
+    loss = make_loss(learner, seed=cfg.seed, **cfg.loss)
     if cfg.optimizer == "adam":
-        optimizer = torch.optim.Adam(agent.parameters(), lr=cfg.lr, eps=cfg.rmsprop_eps)
+        optimizer = torch.optim.Adam(learner.parameters(), lr=cfg.lr, eps=cfg.rmsprop_eps)
     else:
-        optimizer = SharedRMSprop(agent.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
-    run = Run(run_dir, cfg, agent, optimizer, action_repeat=action_repeat, trainer="batched")
+        optimizer = SharedRMSprop(learner.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
+    run = Run(run_dir, cfg, learner, optimizer, action_repeat=action_repeat, trainer="batched")
     if run.done:
         return run.finish()
+    copy_parameters(learner, agent)  # a resumed learner's weights, for the workers
 
     T = cfg.chunk_len
     collector = make_collector(cfg, agent, stream=run.stream)
     scale = T if cfg.loss_scale == "chunk_sum" else 1
-    params = [p for p in agent.parameters() if p.requires_grad]
+    params = [p for p in learner.parameters() if p.requires_grad]
     try:
         for data in collector:
-            data = data.reshape(-1, T)  # [rows, T]
+            data = data.reshape(-1, T).to(device)  # [rows, T]
             steps_before = run.agent_steps
             record_episodes(run, data, steps_before)
             run.advance(data.numel())
@@ -75,6 +83,7 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
             (CompositeLoss.total(losses) * scale).backward()
             grad_norm = torch.nn.utils.clip_grad_norm_(params, cfg.max_grad_norm)
             optimizer.step()
+            copy_parameters(learner, agent)
             collector.update_policy_weights_()
             run.updates += 1
 
@@ -86,6 +95,27 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     finally:
         collector.shutdown()
     return run.finish()
+
+
+def learner_device(name: str) -> torch.device:
+    """The learner's device: ``"auto"`` is CUDA when available; an unavailable CUDA fails with the fix."""
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    device = torch.device(name)
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise RuntimeError(f"trainer.device={name}: this machine has no CUDA device torch can use "
+                           f"(torch {torch.__version__}); use trainer.device=cpu or trainer.device=auto")
+    return device
+
+
+@torch.no_grad()
+def copy_parameters(source: torch.nn.Module, target: torch.nn.Module) -> None:
+    """Copies ``source``'s parameters and buffers into ``target``'s (in place; no-op when they are one module)."""
+    if source is target:
+        return
+    targets = target.state_dict()
+    for name, value in source.state_dict().items():
+        targets[name].copy_(value, non_blocking=False)
 
 
 def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiSyncCollector | MultiAsyncCollector:

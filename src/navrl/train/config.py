@@ -11,6 +11,8 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+import torch
+
 TrainerName = Literal["batched", "a3c"]
 
 
@@ -71,7 +73,8 @@ class TrainConfig:
         progress: show a progress bar.
         logger: TorchRL logger type (``csv``, ``tensorboard``, ``wandb``, ``mlflow``) or ``""``.
         logger_options: extra keywords of that logger.
-        device: learner device; only ``"cpu"`` so far (a GPU learner for ``batched`` is to come).
+        device: the learner's torch device (batched only): ``"cpu"``, ``"cuda"``, ``"cuda:1"``, ...,
+            or ``"auto"`` (CUDA when there is one). Collector workers act on the CPU.
     """
 
     maze: MazeSpec = field(default_factory=MazeSpec)
@@ -110,8 +113,13 @@ class TrainConfig:
             raise ValueError("total_steps and chunk_len must be positive")
         if self.loss_scale not in ("chunk_sum", "mean"):
             raise ValueError(f"loss_scale must be 'chunk_sum' or 'mean', got {self.loss_scale!r}")
-        if self.device != "cpu":
-            raise NotImplementedError(f"device {self.device!r}: only the CPU learner is implemented so far")
+        if self.device != "auto":
+            try:
+                torch.device(self.device)
+            except (RuntimeError, TypeError) as err:
+                raise ValueError(f"device {self.device!r} is not a torch device; use cpu, cuda, cuda:N or auto") from err
+        if self.trainer == "a3c" and self.device not in ("cpu", "auto"):
+            raise ValueError(f"device={self.device!r} is for trainer=batched; a3c's Hogwild workers share CPU memory")
         if self.optimizer not in ("rmsprop", "adam"):
             raise ValueError(f"optimizer must be 'rmsprop' or 'adam', got {self.optimizer!r}")
         if self.optimizer == "adam" and self.trainer == "a3c":
@@ -150,3 +158,18 @@ def from_conf(conf: dict[str, Any]) -> TrainConfig:
         "logger_options": dict(log.get("options") or {}),
     }
     return TrainConfig.from_dict(values)
+
+
+def compose(overrides: list[str] | tuple[str, ...] = ()) -> TrainConfig:
+    """The :class:`TrainConfig` that ``navrl-train OVERRIDES...`` would run (Hydra's compose API).
+
+    For scripts and benchmarks outside a Hydra app: it fails if Hydra is already
+    initialised in this process (inside ``navrl-train``, use the app's config).
+    """
+    from hydra import compose as hydra_compose
+    from hydra import initialize_config_module
+    from omegaconf import OmegaConf
+
+    with initialize_config_module(config_module="navrl.conf", version_base="1.3"):
+        conf = hydra_compose(config_name="config", overrides=list(overrides))
+    return from_conf(OmegaConf.to_container(conf, resolve=True))
