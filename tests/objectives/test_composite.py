@@ -132,3 +132,19 @@ def test_a3c_alone_equals_the_composite_a3c_terms(make_fake_env):
         assert alone[key].item() == pytest.approx(composite[key].item(), rel=1e-6)
     with pytest.raises(ValueError, match="runs it once"):
         CompositeLoss(agent, A3CLoss(agent.value, network=agent))
+
+
+@pytest.mark.parametrize("name", ["lstm_a3c", "nav_a3c"])
+def test_the_loss_runs_the_core_over_the_chunk_from_its_first_state(name, make_fake_env):
+    # TorchRL's LossModule runs forward in recurrent mode: the stored state is read
+    # at the chunk's first step only (later steps get theirs from the LSTM), so the
+    # gradient flows back through time.
+    agent = make_agent(name, make_fake_env())
+    data = _chunks(agent, make_fake_env, rows=1, steps=8)  # episode start at step 0 only
+    state_keys = [k for k in data.keys() if isinstance(k, str) and k.startswith("recurrent_state")]
+    perturbed = data.clone()
+    for k in state_keys:
+        perturbed[k][:, 1:] += 1.0
+    loss = make_loss(agent)
+    torch.testing.assert_close(loss(perturbed)["loss_objective"], loss(data)["loss_objective"])
+
