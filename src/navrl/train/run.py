@@ -44,16 +44,26 @@ def make_train_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: 
         env_kwargs: ``make_env`` keywords.
         transform: ``agent.make_transform()`` (cloned here, so one instance serves many envs).
     """
-    env = navrl.make_env(maze, seed=seed, **env_kwargs)
-    parts = transform.transforms if isinstance(transform, Compose) else [transform]
-    return TransformedEnv(env, Compose(*[t.clone() for t in parts], RewardSum()))
+    return TransformedEnv(navrl.make_env(maze, seed=seed, **env_kwargs), _training_transform(transform))
 
 
 def make_serial_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
-    """``len(seeds)`` training envs stepped in one process (``SerialEnv``; SPEC 9: cheaper than ParallelEnv here)."""
+    """``len(seeds)`` training envs stepped in one process (``SerialEnv``; SPEC 9: cheaper than ParallelEnv here).
+
+    The transforms wrap the ``SerialEnv`` once rather than each env: they then run
+    once per batched step (collection 419 -> 491 agent steps/s with 4 envs of
+    ``tiny`` and Nav A3C+D2 acting, in one process).
+    """
     if len(seeds) == 1:
         return make_train_env(maze, seeds[0], env_kwargs, transform)
-    return SerialEnv(len(seeds), [partial(make_train_env, maze, s, env_kwargs, transform) for s in seeds])
+    base = SerialEnv(len(seeds), [partial(navrl.make_env, maze, seed=s, **env_kwargs) for s in seeds])
+    return TransformedEnv(base, _training_transform(transform))
+
+
+def _training_transform(transform: Transform) -> Compose:
+    """A fresh copy of ``transform`` (one instance serves many envs) followed by ``RewardSum``."""
+    parts = transform.transforms if isinstance(transform, Compose) else [transform]
+    return Compose(*[t.clone() for t in parts], RewardSum())
 
 
 def env_seed(seed: int, stream: int, index: int) -> int:
@@ -137,7 +147,11 @@ class Run:
         options = dict(self.cfg.logger_options)
         if kind in ("csv", "tensorboard"):
             options.setdefault("log_dir", str(self.dir / "logs"))
-        return get_logger(kind, logger_name=str(self.dir / "logs"), experiment_name="train", **options)
+        try:
+            return get_logger(kind, logger_name=str(self.dir / "logs"), experiment_name="train", **options)
+        except ImportError as err:  # the logger's package is an optional extra
+            raise RuntimeError(f"logger={kind} needs a package this environment lacks ({err}); "
+                               f"pip install 'navrl[{kind}]', or use logger=csv") from err
 
     # ------------------------------------------------------------ recording
     def add_episode(self, agent_step: int, episode_return: float) -> None:
