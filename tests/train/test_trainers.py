@@ -97,3 +97,24 @@ def test_learner_device_choice_and_parameter_copy() -> None:
     assert [p.data_ptr() for p in other.parameters()] == before
     for a, b in zip(agent.state_dict().values(), other.state_dict().values()):
         assert torch.equal(a, b)
+
+
+def test_a_logger_without_its_package_fails_with_the_fix(tmp_path, monkeypatch) -> None:
+    import navrl.train.run as run_module
+
+    def missing(*args, **kwargs):
+        raise ImportError("torch.utils.tensorboard could not be imported")
+
+    monkeypatch.setattr(run_module, "get_logger", missing)
+    cfg = _config("batched", 100, logger="tensorboard")
+    agent, repeat = build_agent(cfg)
+    optimizer = torch.optim.Adam(agent.parameters())
+    with pytest.raises(RuntimeError, match=r"pip install 'navrl\[tensorboard\]', or use logger=csv"):
+        run_module.Run(tmp_path, cfg, agent, optimizer, action_repeat=repeat, trainer="batched")
+
+
+def test_tensorboard_logger_writes_events(tmp_path) -> None:
+    pytest.importorskip("tensorboard", reason="the navrl[tensorboard] extra is not installed")
+    cfg = _config("batched", 80, logger="tensorboard")
+    train(cfg, tmp_path)
+    assert list((tmp_path / "logs").rglob("events.out.tfevents.*"))
