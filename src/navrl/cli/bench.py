@@ -1,4 +1,9 @@
-"""``navrl-bench {env,model}``: throughput benchmarks, results as JSON."""
+"""``navrl-bench {env,model,train}``: throughput benchmarks, results as JSON.
+
+    navrl-bench env      # agent steps/s of the maze env, one and two processes
+    navrl-bench model    # forward+backward frames/s and acting steps/s of every agent
+    navrl-bench train    # steady-state training agent steps/s per trainer, beside the env rate
+"""
 
 from __future__ import annotations
 
@@ -21,6 +26,13 @@ def _model(args: argparse.Namespace) -> dict:
     return run(None, names=args.agents)
 
 
+def _train(args: argparse.Namespace) -> dict:
+    from navrl.bench.train import run
+
+    return run(tuple(args.trainers), maze=args.maze, steps=args.steps, repeats=args.repeats, width=args.width,
+               height=args.height)
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="navrl-bench", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="what", required=True)
@@ -34,7 +46,16 @@ def main(argv: list[str] | None = None) -> None:
     model = sub.add_parser("model", help="forward+backward frames/s of every agent")
     model.add_argument("--agents", nargs="+", default=None, help="agent names (default: all)")
     model.set_defaults(fn=_model)
-    for p in (env, model):
+    train = sub.add_parser("train", help="steady-state training agent steps/s of each trainer, beside the env rate")
+    train.add_argument("--trainers", nargs="+", default=["batched", "a3c"], choices=["batched", "a3c"])
+    train.add_argument("--maze", default="tiny")
+    train.add_argument("--steps", type=int, default=4000,
+                       help="budget B in agent steps: each repeat trains B and 2B (and steps the env B per process)")
+    train.add_argument("--repeats", type=int, default=3)
+    train.add_argument("--width", type=int, default=84)
+    train.add_argument("--height", type=int, default=84)
+    train.set_defaults(fn=_train)
+    for p in (env, model, train):
         p.add_argument("--out", default=None, help="JSON path (default benchmarks/results/<what>.json)")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from navrl.train.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from navrl.train.config import AgentSpec, MazeSpec, TrainConfig, from_conf
+from navrl.train.config import AgentSpec, MazeSpec, TrainConfig, compose, from_conf
 from navrl.train.curve import LearningCurve, write_summary
 from navrl.train.optim import SharedRMSprop, annealed_lr
 
@@ -34,6 +34,7 @@ __all__ = [
     "SharedRMSprop",
     "TrainConfig",
     "annealed_lr",
+    "compose",
     "from_conf",
     "load_checkpoint",
     "save_checkpoint",
