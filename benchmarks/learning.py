@@ -2,13 +2,13 @@
 
 ``python benchmarks/learning.py [--seeds 0,1] [--agents a,b] [--out DIR] [OVERRIDES...]``
 trains each agent (default Nav A3C+D2, Nav A3C, FF A3C) and seed as ``navrl-train
-agent=A seed=S OVERRIDES...`` would (default ``maze=tiny trainer=batched
-trainer.total_steps=250000``), measures a uniform-random policy's
-return on the same maze, and writes under ``--out`` (default ``benchmarks/results/
+agent=A seed=S OVERRIDES...`` would (default ``maze=tiny trainer=batched``, the
+trainer's budget), measures a uniform-random policy's and the scripted
+controller's return on the same maze, and writes under ``--out`` (default ``benchmarks/results/
 learning``): one run directory per agent and seed (curve.csv, summary.json, ...),
 ``learning.json`` (every run's AUC, final score and curve, and the random baseline)
-and ``learning.png`` (the curves against the random return). Budgets: at about 450
-agent steps/s here, 6 runs of 250k steps take about an hour.
+and ``learning.png`` (the curves against the random return). Budgets: at about 380
+agent steps/s here (84 x 84), 6 runs of the default 150k steps take about 40 minutes.
 """
 
 from __future__ import annotations
@@ -24,12 +24,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import torch  # noqa: E402
-from hydra import compose, initialize_config_module  # noqa: E402
-from omegaconf import OmegaConf  # noqa: E402
 
 import navrl  # noqa: E402
 from navrl import keys  # noqa: E402
-from navrl.train import TrainConfig, from_conf, train  # noqa: E402
+from navrl.envs.controller import run_episode  # noqa: E402
+from navrl.train import TrainConfig, compose, train  # noqa: E402
 
 AGENTS = ("nav_a3c_d2", "nav_a3c", "ff_a3c")
 
@@ -45,22 +44,28 @@ def random_return(maze: str, episodes: int, *, seed: int = 0, **env_kwargs) -> f
     return float(data["next", keys.REWARD].sum()) / max(n, 1)
 
 
+def scripted_return(maze: str, episodes: int, *, seed: int = 0, **env_kwargs) -> float:
+    """Mean return per episode of the scripted shortest-path controller (the best a maze allows)."""
+    env = navrl.make_env(maze, seed=seed, **env_kwargs)
+    score = sum(run_episode(env)["score"] for _ in range(episodes)) / episodes
+    env.close()
+    return score
+
+
 def train_config(agent: str, seed: int, overrides: list[str]) -> TrainConfig:
     """The config ``navrl-train agent=AGENT seed=SEED OVERRIDES...`` would run."""
-    with initialize_config_module(config_module="navrl.conf", version_base="1.3"):
-        conf = compose(config_name="config", overrides=[f"agent={agent}", f"seed={seed}", "progress=false",
-                                                        *overrides])
-    return from_conf(OmegaConf.to_container(conf, resolve=True))
+    return compose([f"agent={agent}", f"seed={seed}", "progress=false", *overrides])
 
 
 def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] = (0, 1),
-        overrides: tuple[str, ...] = ("maze=tiny", "trainer=batched", "trainer.total_steps=250000")) -> dict:
+        overrides: tuple[str, ...] = ("maze=tiny", "trainer=batched")) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     probe = train_config(agents[0], seeds[0], list(overrides))
     result: dict = {
         "maze": probe.maze.name, "steps": probe.total_steps, "window": probe.curve_window,
         "overrides": list(overrides),
-        "random_return": random_return(probe.maze.name, 20, **probe.maze.kwargs()), "runs": [],
+        "random_return": random_return(probe.maze.name, 40, **probe.maze.kwargs()),
+        "scripted_return": scripted_return(probe.maze.name, 10, **probe.maze.kwargs()), "runs": [],
     }
     for agent in agents:
         for seed in seeds:
@@ -72,8 +77,9 @@ def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] =
             result["runs"].append({"agent": agent, "seed": seed, "auc": summary["auc"],
                                    "final_score": summary["final_score"], "wall_s": summary["wall_s"],
                                    "curve": curve})
-    (out / "learning.json").write_text(json.dumps(result, indent=2) + "\n")
-    plot(result, out / "learning.png")
+            # after every run, so an interrupted benchmark keeps what it measured (rerunning resumes)
+            (out / "learning.json").write_text(json.dumps(result, indent=2) + "\n")
+            plot(result, out / "learning.png")
     return result
 
 
@@ -86,6 +92,8 @@ def plot(result: dict, path: Path) -> None:
         ax.plot(xs, ys, color=colours.get(r["agent"], "grey"), alpha=0.8,
                 label=f"{r['agent']} seed {r['seed']} (AUC {auc})")
     ax.axhline(result["random_return"], color="black", linestyle="--", label="uniform random")
+    if "scripted_return" in result:
+        ax.axhline(result["scripted_return"], color="black", linestyle=":", label="scripted controller")
     ax.set_xlabel("agent steps")
     ax.set_ylabel(f"mean return per episode (windows of {result['window']} steps)")
     ax.set_title(f"learning on {result['maze']}")
@@ -100,7 +108,7 @@ if __name__ == "__main__":
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/learning"))
     parser.add_argument("--agents", default=",".join(AGENTS), help="comma-separated agent names")
     parser.add_argument("--seeds", default="0,1", help="comma-separated seeds")
-    parser.add_argument("overrides", nargs="*", default=["maze=tiny", "trainer=batched", "trainer.total_steps=250000"],
+    parser.add_argument("overrides", nargs="*", default=["maze=tiny", "trainer=batched"],
                         help="navrl-train overrides, e.g. trainer.optimizer=adam loss.entropy_coeff=1e-2")
     args = parser.parse_args()
     res = run(args.out, agents=tuple(args.agents.split(",")), seeds=tuple(int(x) for x in args.seeds.split(",")),

@@ -2,7 +2,7 @@
 # navrl.train.config.TrainConfig.from_conf and navrl.train.train.
 defaults:
   - maze: tiny
-  - agent: nav_a3c
+  - agent: nav_a3c_d2
   - trainer: batched
   - logger: csv
   - sweep: none
@@ -11,9 +11,8 @@ defaults:
 seed: 0
 curve_window: 12500    # agent steps per learning-curve point (5e4 env steps)
 progress: true
-loss:                  # navrl.objectives.make_loss keywords
+loss:                  # navrl.objectives.make_loss keywords; entropy_coeff comes with the trainer
   gamma: 0.99
-  entropy_coeff: 5e-4  # paper's range [1e-4, 1e-3]
   critic_coeff: 0.5
   beta_d1: 3.33        # {3.33, 10, 33}
   beta_d2: 1.0         # {1, 3.33, 10}

@@ -50,12 +50,15 @@ def test_every_maze_agent_pair_composes(hydra_conf, maze: str) -> None:
 def test_defaults_and_overrides(hydra_conf) -> None:
     cfg = _train_config(["trainer.total_steps=1234", "loss.beta_d2=3.33", "logger=tensorboard",
                          "maze.options.width=32"])
-    assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == ("tiny", "nav_a3c", "batched")
+    assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == ("tiny", "nav_a3c_d2", "batched")
     assert cfg.total_steps == 1234 and cfg.loss["beta_d2"] == 3.33 and cfg.logger == "tensorboard"
     assert cfg.maze.kwargs()["width"] == 32 and cfg.chunk_len == 20 and cfg.max_grad_norm == 40.0
-    assert isinstance(cfg.lr, float) and cfg.rmsprop_eps == 1e-5
+    assert isinstance(cfg.lr, float) and cfg.rmsprop_eps == 1e-5 and cfg.optimizer == "adam"
+    assert cfg.loss["entropy_coeff"] == 1e-2  # set by the trainer group
     a3c = _train_config(["trainer=a3c"])
     assert (a3c.chunk_len, a3c.lr, a3c.rmsprop_eps, a3c.num_workers) == (50, 2e-4, 0.1, None)
+    assert a3c.optimizer == "rmsprop" and a3c.loss["entropy_coeff"] == 5e-4
+    assert _train_config(["trainer=a3c", "loss.entropy_coeff=1e-3"]).loss["entropy_coeff"] == 1e-3
     proc = _train_config(["maze=procedural"])
     assert proc.maze.kwargs()["size"] == (5, 10)
 
