@@ -19,8 +19,8 @@ back into the CPU agent whose shared weights the collector workers act with.
 
 from __future__ import annotations
 
-import logging
 import copy
+import logging
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -115,7 +115,7 @@ def copy_parameters(source: torch.nn.Module, target: torch.nn.Module) -> None:
         return
     targets = target.state_dict()
     for name, value in source.state_dict().items():
-        targets[name].copy_(value, non_blocking=False)
+        targets[name].copy_(value)
 
 
 def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiSyncCollector | MultiAsyncCollector:
