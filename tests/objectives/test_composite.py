@@ -147,4 +147,3 @@ def test_the_loss_runs_the_core_over_the_chunk_from_its_first_state(name, make_f
         perturbed[k][:, 1:] += 1.0
     loss = make_loss(agent)
     torch.testing.assert_close(loss(perturbed)["loss_objective"], loss(data)["loss_objective"])
-

@@ -44,7 +44,7 @@ def make_train_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: 
         env_kwargs: ``make_env`` keywords.
         transform: ``agent.make_transform()`` (cloned here, so one instance serves many envs).
     """
-    return TransformedEnv(navrl.make_env(maze, seed=seed, **env_kwargs), _training_transform(transform))
+    return make_serial_env(maze, [seed], env_kwargs, transform)
 
 
 def make_serial_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
@@ -54,16 +54,10 @@ def make_serial_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], tra
     once per batched step (collection 419 -> 491 agent steps/s with 4 envs of
     ``tiny`` and Nav A3C+D2 acting, in one process).
     """
-    if len(seeds) == 1:
-        return make_train_env(maze, seeds[0], env_kwargs, transform)
-    base = SerialEnv(len(seeds), [partial(navrl.make_env, maze, seed=s, **env_kwargs) for s in seeds])
-    return TransformedEnv(base, _training_transform(transform))
-
-
-def _training_transform(transform: Transform) -> Compose:
-    """A fresh copy of ``transform`` (one instance serves many envs) followed by ``RewardSum``."""
+    makers = [partial(navrl.make_env, maze, seed=s, **env_kwargs) for s in seeds]
+    base = makers[0]() if len(makers) == 1 else SerialEnv(len(makers), makers)
     parts = transform.transforms if isinstance(transform, Compose) else [transform]
-    return Compose(*[t.clone() for t in parts], RewardSum())
+    return TransformedEnv(base, Compose(*[t.clone() for t in parts], RewardSum()))
 
 
 def env_seed(seed: int, stream: int, index: int) -> int:
