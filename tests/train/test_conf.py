@@ -72,7 +72,7 @@ def test_wrong_group_value_lists_choices(hydra_conf) -> None:
 
 def test_optimizer_choice_is_validated() -> None:
     assert TrainConfig(optimizer="adam").optimizer == "adam"
-    with pytest.raises(ValueError, match="optimizer must be 'rmsprop' or 'adam'"):
+    with pytest.raises(ValueError, match="trainer.optimizer must be one of 'rmsprop', 'adam'"):
         TrainConfig(optimizer="sgd")
     with pytest.raises(ValueError, match="a3c shares RMSProp"):
         TrainConfig(trainer="a3c", optimizer="adam")

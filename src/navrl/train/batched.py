@@ -38,10 +38,12 @@ from navrl.train.run import (
     build_agent,
     env_seed,
     loss_scalars,
-    make_serial_env,
+    make_worker_env,
     record_episodes,
     resolve_workers,
 )
+from navrl.train.guard import NonFiniteLossError
+from navrl.train.signals import WorkerFailure
 
 logger = logging.getLogger(__name__)
 
@@ -66,35 +68,59 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     copy_parameters(learner, agent)  # a resumed learner's weights, for the workers
 
     T = cfg.chunk_len
-    collector = make_collector(cfg, agent, stream=run.stream)
     scale = T if cfg.loss_scale == "chunk_sum" else 1
     params = [p for p in learner.parameters() if p.requires_grad]
-    try:
-        for data in collector:
-            data = data.reshape(-1, T).to(device)  # [rows, T]
-            steps_before = run.agent_steps
-            record_episodes(run, data, steps_before)
-            run.advance(data.numel())
-
-            lr = annealed_lr(cfg.lr, steps_before, cfg.total_steps) if cfg.anneal_lr else cfg.lr
-            set_lr(optimizer, lr)
-            losses = loss(data)
-            optimizer.zero_grad(set_to_none=True)
-            (CompositeLoss.total(losses) * scale).backward()
-            grad_norm = torch.nn.utils.clip_grad_norm_(params, cfg.max_grad_norm)
-            optimizer.step()
-            copy_parameters(learner, agent)
-            collector.update_policy_weights_()
-            run.updates += 1
-
-            if run.updates % cfg.log_every == 0 or run.done:
-                run.log({**loss_scalars(losses), "grad_norm": float(grad_norm), "lr": lr})
-            if run.done:
-                break
-            run.maybe_checkpoint()
-    finally:
-        collector.shutdown()
+    with run.stop:
+        while not run.done and not run.stop.requested:
+            collector = make_collector(cfg, agent, stream=run.stream)
+            try:
+                for data in collector:
+                    _update(run, cfg, data.reshape(-1, T).to(device), loss, optimizer, params, scale)
+                    copy_parameters(learner, agent)
+                    collector.update_policy_weights_()
+                    if run.done or run.stop.requested:
+                        break
+                    run.maybe_checkpoint()
+            except RuntimeError as err:
+                if not _a_worker_died(collector):
+                    raise
+                if not run.worker_died(err):
+                    if run.stop.requested:
+                        break
+                    raise WorkerFailure(f"collector workers kept dying ({err}); the checkpoint at "
+                                        f"{run.agent_steps} agent steps is intact: rerun to resume") from err
+            except NonFiniteLossError:
+                run.checkpoint()  # the skipped updates left the parameters finite
+                raise
+            finally:
+                collector.shutdown()
+    if run.stop.requested:
+        raise run.interrupted()
     return run.finish()
+
+
+def _update(run: Run, cfg: TrainConfig, data: Any, loss: Any, optimizer: torch.optim.Optimizer,
+            params: list[torch.nn.Parameter], scale: int) -> None:
+    """One learner update on a ``[rows, T]`` batch; a non-finite one is skipped (:class:`NonFiniteGuard`)."""
+    steps_before = run.agent_steps
+    record_episodes(run, data, steps_before)
+    run.advance(data.numel())
+    lr = annealed_lr(cfg.lr, steps_before, cfg.total_steps) if cfg.anneal_lr else cfg.lr
+    set_lr(optimizer, lr)
+    losses = loss(data)
+    optimizer.zero_grad(set_to_none=True)
+    (CompositeLoss.total(losses) * scale).backward()
+    grad_norm = torch.nn.utils.clip_grad_norm_(params, cfg.max_grad_norm)
+    if run.guard.check(losses, grad_norm, run.agent_steps):
+        optimizer.step()
+        run.updates += 1
+    optimizer.zero_grad(set_to_none=True)
+    if run.updates % cfg.log_every == 0 or run.done:
+        run.log({**loss_scalars(losses), "grad_norm": float(grad_norm), "lr": lr})
+
+
+def _a_worker_died(collector: Any) -> bool:
+    return any(p.exitcode not in (None, 0) for p in getattr(collector, "procs", ()))
 
 
 def learner_device(name: str) -> torch.device:
@@ -132,7 +158,7 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
     workers, per_worker, T = resolve_workers(cfg.num_workers), cfg.envs_per_worker, cfg.chunk_len
     transform = agent.make_transform()
     env_fns = [
-        partial(make_serial_env, cfg.maze.name,
+        partial(make_worker_env, cfg.maze.name,
                 [env_seed(cfg.seed, stream, w * per_worker + i) for i in range(per_worker)],
                 cfg.maze.kwargs(), transform)
         for w in range(workers)
@@ -140,7 +166,7 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
     sync = cfg.collector == "sync"
     collector_cls = MultiSyncCollector if sync else MultiAsyncCollector
     kwargs: dict[str, Any] = {"cat_results": "stack"} if sync else {}
-    return collector_cls(
+    collector = collector_cls(
         env_fns,
         agent.policy,
         # Sync: one batch holds every worker's rows; async: one worker's rows.
@@ -152,3 +178,7 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
         weight_sync_schemes={"policy": SharedMemWeightSyncScheme(atomic=True)},
         **kwargs,
     )
+    # TorchRL's seeding: each worker's envs, torch and numpy RNGs (the policy samples
+    # with torch's), so that a run with the same seed repeats bit for bit.
+    collector.set_seed(env_seed(cfg.seed, stream, 0))
+    return collector

@@ -11,15 +11,15 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-import os
 import pickle
 import random
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
+
+from navrl.train.atomic import atomic_write
 
 logger = logging.getLogger(__name__)
 
@@ -71,9 +71,12 @@ def save_checkpoint(path: str | Path, *, agent: torch.nn.Module, optimizer: torc
         counters: step counters (``agent_steps``, ``updates``, ...).
         curve: :meth:`LearningCurve.state_dict`.
         extra: more plain entries (e.g. the trainer's name).
+
+    Raises:
+        RunDirError: the file could not be written (disk full, no permission); the
+            previous checkpoint at ``path`` is unchanged.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     config = getattr(agent, "config", None)
     payload = {
         "format": FORMAT,
@@ -86,16 +89,7 @@ def save_checkpoint(path: str | Path, *, agent: torch.nn.Module, optimizer: torc
         "curve": curve,
         "extra": dict(extra or {}),
     }
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(payload, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda f: torch.save(payload, f))
     logger.info("checkpoint: %s at %s agent steps", path, counters.get("agent_steps"))
     return path
 
@@ -127,7 +121,22 @@ def load_checkpoint(path: str | Path, *, agent: torch.nn.Module | None = None) -
                 f"{path} was written for agent {payload['agent']!r} ({payload['agent_config']}), "
                 f"not {name!r} ({config}); use another run directory or the same agent"
             )
+        _check_shapes(path, payload["model"], agent.state_dict())
     return payload
+
+
+def _check_shapes(path: Path, saved: dict[str, torch.Tensor], expected: dict[str, torch.Tensor]) -> None:
+    """Same parameter names and shapes, or an error that says which and why."""
+    missing, extra = sorted(set(expected) - set(saved)), sorted(set(saved) - set(expected))
+    if missing or extra:
+        raise CheckpointError(f"{path} does not fit this agent: missing {missing[:5]}, unexpected {extra[:5]}")
+    for name, value in expected.items():
+        if tuple(saved[name].shape) != tuple(value.shape):
+            raise CheckpointError(
+                f"{path}: parameter {name} has shape {tuple(saved[name].shape)} in the checkpoint but "
+                f"{tuple(value.shape)} here: the env differs from the one the run trained with (image size, "
+                f"depth-target shape or action count); use the maze options in the run's train_config.json"
+            )
 
 
 def _normalise(x: Any) -> Any:

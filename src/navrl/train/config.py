@@ -8,6 +8,10 @@ env steps = ``action_repeat`` x agent steps).
 from __future__ import annotations
 
 import dataclasses
+import inspect
+import math
+import types
+import typing
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -75,6 +79,10 @@ class TrainConfig:
         logger_options: extra keywords of that logger.
         device: the learner's torch device (batched only): ``"cpu"``, ``"cuda"``, ``"cuda:1"``, ...,
             or ``"auto"`` (CUDA when there is one). Collector workers act on the CPU.
+        max_nonfinite_updates: updates in a row with a NaN/inf loss term or gradient that are
+            skipped before training stops (with a checkpoint of the last finite parameters).
+        max_worker_restarts: how many times a run replaces dead collector or A3C worker
+            processes (re-seeding their envs) before it stops with a checkpoint.
     """
 
     maze: MazeSpec = field(default_factory=MazeSpec)
@@ -101,31 +109,18 @@ class TrainConfig:
     logger: str = "csv"
     logger_options: dict[str, Any] = field(default_factory=dict)
     device: str = "cpu"
+    max_nonfinite_updates: int = 10
+    max_worker_restarts: int = 3
 
     def __post_init__(self) -> None:
         if isinstance(self.maze, dict):
             self.maze = MazeSpec(**self.maze)
         if isinstance(self.agent, dict):
             self.agent = AgentSpec(**self.agent)
-        if self.trainer not in ("batched", "a3c"):
-            raise ValueError(f"unknown trainer {self.trainer!r}; expected 'batched' or 'a3c'")
-        if self.total_steps <= 0 or self.chunk_len <= 0:
-            raise ValueError("total_steps and chunk_len must be positive")
-        if self.loss_scale not in ("chunk_sum", "mean"):
-            raise ValueError(f"loss_scale must be 'chunk_sum' or 'mean', got {self.loss_scale!r}")
-        if self.device != "auto":
-            try:
-                torch.device(self.device)
-            except (RuntimeError, TypeError) as err:
-                raise ValueError(f"device {self.device!r} is not a torch device; use cpu, cuda, cuda:N or auto") from err
-        if self.trainer == "a3c" and self.device not in ("cpu", "auto"):
-            raise ValueError(f"device={self.device!r} is for trainer=batched; a3c's Hogwild workers share CPU memory")
-        if self.optimizer not in ("rmsprop", "adam"):
-            raise ValueError(f"optimizer must be 'rmsprop' or 'adam', got {self.optimizer!r}")
-        if self.optimizer == "adam" and self.trainer == "a3c":
-            raise ValueError("optimizer=adam is for trainer=batched; a3c shares RMSProp statistics across workers")
-        if self.collector not in ("sync", "async"):
-            raise ValueError(f"collector must be 'sync' or 'async', got {self.collector!r}")
+        _check_types(self)
+        _check_ranges(self)
+        _check_loss(self.loss)
+        _check_names(self)
 
     @classmethod
     def from_dict(cls, values: dict[str, Any]) -> TrainConfig:
@@ -138,6 +133,115 @@ class TrainConfig:
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
+
+
+def _where(name: str) -> str:
+    """Where a field is set in the ``navrl/conf`` tree, for error messages."""
+    special = {"trainer": "trainer.name", "logger": "logger.kind", "logger_options": "logger.options"}
+    top = {"maze", "agent", "loss", "seed", "curve_window", "progress"}
+    return special.get(name, name if name in top else f"trainer.{name}")
+
+
+def _check_types(cfg: TrainConfig) -> None:
+    """Each field against its annotation: a string where a number belongs fails here, naming the key."""
+    hints = typing.get_type_hints(TrainConfig)
+    for f in dataclasses.fields(TrainConfig):
+        value, hint = getattr(cfg, f.name), hints[f.name]
+        if not _is_instance(value, hint):
+            expected = _describe(hint)
+            raise ValueError(f"{_where(f.name)} must be {expected}, got {value!r} ({type(value).__name__})")
+
+
+def _is_instance(value: Any, hint: Any) -> bool:
+    origin = typing.get_origin(hint)
+    if origin is Literal:
+        return value in typing.get_args(hint)
+    if origin in (typing.Union, types.UnionType):
+        return any(_is_instance(value, h) for h in typing.get_args(hint))
+    if hint is type(None):
+        return value is None
+    if hint is float:
+        return isinstance(value, (int, float)) and not isinstance(value, bool)
+    if hint is int:
+        return isinstance(value, int) and not isinstance(value, bool)
+    if origin is not None:
+        return isinstance(value, origin)
+    return isinstance(value, hint)
+
+
+def _describe(hint: Any) -> str:
+    origin = typing.get_origin(hint)
+    if origin is Literal:
+        return "one of " + ", ".join(repr(a) for a in typing.get_args(hint))
+    if origin in (typing.Union, types.UnionType):
+        return " or ".join(_describe(h) for h in typing.get_args(hint))
+    if hint is type(None):
+        return "null"
+    names = {int: "an integer", float: "a number", bool: "true or false", str: "a string", dict: "a mapping"}
+    return names.get(origin or hint, getattr(hint, "__name__", str(hint)))
+
+
+def _check_ranges(cfg: TrainConfig) -> None:
+    def positive(name: str, allow_zero: bool = False) -> None:
+        value = getattr(cfg, name)
+        ok = math.isfinite(value) and (value >= 0 if allow_zero else value > 0)
+        if not ok:
+            bound = "non-negative" if allow_zero else "positive"
+            raise ValueError(f"{_where(name)} must be a finite {bound} number, got {value!r}")
+
+    for name in ("total_steps", "chunk_len", "lr", "rmsprop_eps", "max_grad_norm", "envs_per_worker",
+                 "curve_window", "checkpoint_every", "log_every", "max_nonfinite_updates"):
+        positive(name)
+    for name in ("seed", "max_worker_restarts"):
+        positive(name, allow_zero=True)
+    if not 0.0 <= cfg.rmsprop_alpha < 1.0:
+        raise ValueError(f"trainer.rmsprop_alpha must lie in [0, 1), got {cfg.rmsprop_alpha!r}")
+    if cfg.num_workers is not None and cfg.num_workers < 1:
+        raise ValueError(f"trainer.num_workers must be at least 1 (or null for the CPU count), got {cfg.num_workers}")
+    if cfg.device != "auto":
+        try:
+            torch.device(cfg.device)
+        except (RuntimeError, TypeError) as err:
+            raise ValueError(f"trainer.device {cfg.device!r} is not a torch device; use cpu, cuda, cuda:N or auto") from err
+    if cfg.trainer == "a3c" and cfg.device not in ("cpu", "auto"):
+        raise ValueError(f"device={cfg.device!r} is for trainer=batched; a3c's Hogwild workers share CPU memory")
+    if cfg.optimizer == "adam" and cfg.trainer == "a3c":
+        raise ValueError("optimizer=adam is for trainer=batched; a3c shares RMSProp statistics across workers")
+
+
+def _check_loss(loss: dict[str, Any]) -> None:
+    """``loss`` keys against ``make_loss``'s keywords; weights non-negative, gamma in [0, 1]."""
+    from navrl.objectives import make_loss
+
+    params = inspect.signature(make_loss).parameters
+    valid = [n for n, p in params.items() if p.kind is inspect.Parameter.KEYWORD_ONLY and n != "seed"]
+    unknown = sorted(set(loss) - set(valid))
+    if unknown:
+        raise ValueError(f"unknown loss option(s) {unknown}; valid: {valid}")
+    for name, value in loss.items():
+        default = params[name].default
+        if isinstance(default, (int, float)) and not isinstance(default, bool):
+            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+                raise ValueError(f"loss.{name} must be a finite number, got {value!r}")
+            if value < 0:
+                raise ValueError(f"loss.{name} must be non-negative, got {value!r}")
+    if not 0.0 <= loss.get("gamma", 0.99) <= 1.0:
+        raise ValueError(f"loss.gamma must lie in [0, 1], got {loss['gamma']!r}")
+    if loss.get("truncation", "cut") not in ("cut", "bootstrap"):
+        raise ValueError(f"loss.truncation must be 'cut' or 'bootstrap', got {loss['truncation']!r}")
+
+
+def _check_names(cfg: TrainConfig) -> None:
+    """The agent and the maze exist (before any process starts or env is built)."""
+    from pathlib import Path
+
+    from navrl.envs import maze_names
+    from navrl.models.agents import agent_config
+
+    agent_config(cfg.agent.name, **cfg.agent.options)  # unknown name or option: ValueError listing the valid ones
+    name = cfg.maze.name
+    if name not in maze_names() and not Path(name).is_file():
+        raise ValueError(f"unknown maze {name!r}: use one of {', '.join(maze_names())} or the path of a layout file")
 
 
 def from_conf(conf: dict[str, Any]) -> TrainConfig:

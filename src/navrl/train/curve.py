@@ -21,12 +21,15 @@ a partial last window). Windows without a finished episode are written with
 from __future__ import annotations
 
 import csv
+import io
 import json
 import logging
 import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
+
+from navrl.train.atomic import atomic_write_text
 
 logger = logging.getLogger(__name__)
 
@@ -102,10 +105,7 @@ class LearningCurve:
             return
         new = not self.path.exists() or self.path.stat().st_size == 0
         with self.path.open("a", newline="") as f:
-            writer = csv.writer(f)
-            if new:
-                writer.writerow(CURVE_COLUMNS)
-            writer.writerow([point.agent_steps, point.env_steps, point.episodes, f"{point.mean_return:.6g}"])
+            f.write(_csv_text([point], header=new))
 
     # ------------------------------------------------------------ metrics
     @property
@@ -148,10 +148,18 @@ class LearningCurve:
         self.points = [CurvePoint(int(a), int(e), int(n), float(m), int(ln)) for a, e, n, m, ln in state["points"]]
         self._start = int(state["start"])
         self._returns = [float(r) for r in state["returns"]]
-        if self.path is not None:
-            self.path.unlink(missing_ok=True)
-            for p in self.points:
-                self._write(p)
+        if self.path is not None:  # one atomic rewrite: a crash here leaves the old file
+            atomic_write_text(self.path, _csv_text(self.points))
+
+
+def _csv_text(points: list[CurvePoint], *, header: bool = True) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    if header:
+        writer.writerow(CURVE_COLUMNS)
+    for p in points:
+        writer.writerow([p.agent_steps, p.env_steps, p.episodes, f"{p.mean_return:.6g}"])
+    return out.getvalue()
 
 
 def write_summary(path: str | Path, curve: LearningCurve, *, agent_steps: int, wall_s: float,
@@ -167,7 +175,7 @@ def write_summary(path: str | Path, curve: LearningCurve, *, agent_steps: int, w
         "window_agent_steps": curve.window,
         **extra,
     }
-    Path(path).write_text(json.dumps(summary, indent=2) + "\n")
+    atomic_write_text(path, json.dumps(summary, indent=2) + "\n")
     return summary
 
 

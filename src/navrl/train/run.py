@@ -26,9 +26,18 @@ from tqdm import tqdm
 
 import navrl
 from navrl.models import Agent, make_agent
-from navrl.train.checkpoint import checkpoint_path, load_checkpoint, save_checkpoint, set_rng_state
+from navrl.train.atomic import atomic_write_text, remove_stale_temporaries
+from navrl.train.checkpoint import (
+    CheckpointError,
+    checkpoint_path,
+    load_checkpoint,
+    save_checkpoint,
+    set_rng_state,
+)
 from navrl.train.config import TrainConfig
 from navrl.train.curve import LearningCurve, write_summary
+from navrl.train.guard import NonFiniteGuard
+from navrl.train.signals import GracefulStop, TrainingInterrupted, prepare_worker_process
 
 logger = logging.getLogger(__name__)
 
@@ -58,6 +67,16 @@ def make_serial_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], tra
     base = makers[0]() if len(makers) == 1 else SerialEnv(len(makers), makers)
     parts = transform.transforms if isinstance(transform, Compose) else [transform]
     return TransformedEnv(base, Compose(*[t.clone() for t in parts], RewardSum()))
+
+
+def make_worker_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
+    """:func:`make_serial_env` in a collector worker process (which first ignores SIGINT and binds its life to the trainer's)."""
+    prepare_worker_process()
+    return make_serial_env(maze, seeds, env_kwargs, transform)
+
+
+#: Settings a resumed run must share with the run it continues (the curve and the weights depend on them).
+RESUME_KEYS = ("maze", "agent", "trainer", "curve_window")
 
 
 def env_seed(seed: int, stream: int, index: int) -> int:
@@ -95,17 +114,20 @@ class Run:
     def __init__(self, run_dir: str | Path, cfg: TrainConfig, agent: Agent, optimizer: torch.optim.Optimizer,
                  *, action_repeat: int, trainer: str) -> None:
         self.dir = Path(run_dir)
-        self.dir.mkdir(parents=True, exist_ok=True)
         self.cfg, self.agent, self.optimizer, self.trainer = cfg, agent, optimizer, trainer
         self.curve = LearningCurve(self.dir / "curve.csv", window=cfg.curve_window, action_repeat=action_repeat)
         self.agent_steps = 0
         self.updates = 0
         self.episodes = 0
-        self.stream = 0  # how many times this run has (re)started; seeds the envs
+        self.stream = 0  # how many times this run's envs were (re)started: resumes and worker restarts; seeds them
+        self.worker_restarts = 0
+        self.guard = NonFiniteGuard(cfg.max_nonfinite_updates)
+        self.stop = GracefulStop()
         self.wall_s = 0.0
         self._last_checkpoint = 0
         self.resumed = self._maybe_resume()
-        (self.dir / "train_config.json").write_text(json.dumps(cfg.to_dict(), indent=2, default=str) + "\n")
+        # Written before any worker starts: an unwritable run directory fails here, with the fix.
+        atomic_write_text(self.dir / "train_config.json", json.dumps(cfg.to_dict(), indent=2, default=str) + "\n")
         self.logger = self._make_logger()
         self._t0 = time.monotonic()
         self._bar = tqdm(total=cfg.total_steps, initial=min(self.agent_steps, cfg.total_steps), unit="step",
@@ -115,20 +137,43 @@ class Run:
     # ------------------------------------------------------------ resume
     def _maybe_resume(self) -> bool:
         path = checkpoint_path(self.dir)
+        remove_stale_temporaries(path.parent)  # a write that a kill interrupted; last.pt is intact
         if not path.exists():
             return False
         payload = load_checkpoint(path, agent=self.agent)
+        self._check_same_run(path, payload["extra"].get("config"))
         self.agent.load_state_dict(payload["model"])
-        self.optimizer.load_state_dict(payload["optimizer"])
+        try:
+            self.optimizer.load_state_dict(payload["optimizer"])
+        except (ValueError, KeyError) as err:
+            raise CheckpointError(f"{path}: the optimiser state does not fit trainer.optimizer="
+                                  f"{self.cfg.optimizer} ({err}); resume with the optimiser the run used") from err
         c = payload["counters"]
         self.agent_steps, self.updates, self.episodes = c["agent_steps"], c["updates"], c["episodes"]
         self.stream = c.get("stream", 0) + 1
+        self.worker_restarts = c.get("worker_restarts", 0)
+        self.guard.skipped = c.get("skipped_updates", 0)
         self.wall_s = float(payload["extra"].get("wall_s", 0.0))
         self._last_checkpoint = self.agent_steps
         self.curve.load_state_dict(payload["curve"])
         set_rng_state(payload["rng"])
         logger.info("resumed %s at %d agent steps (%d updates)", path, self.agent_steps, self.updates)
         return True
+
+    def _check_same_run(self, path: Path, saved: dict[str, Any] | None) -> None:
+        if not saved:
+            return
+        now = json.loads(json.dumps(self.cfg.to_dict(), default=str))
+        differ = [k for k in RESUME_KEYS if saved.get(k) != now.get(k)]
+        if differ:
+            detail = "; ".join(f"{k}: {saved.get(k)!r} in the run, {now.get(k)!r} now" for k in differ)
+            raise CheckpointError(f"{path} belongs to another run ({detail}); resume with the run's settings "
+                                  f"(its train_config.json) or train in a new run directory")
+        changed = sorted(k for k in now if k not in RESUME_KEYS + ("total_steps", "progress")
+                         and saved.get(k) != now.get(k))
+        if changed:
+            logger.warning("resuming %s with changed settings: %s", self.dir,
+                           ", ".join(f"{k}={saved.get(k)!r}->{now[k]!r}" for k in changed))
 
     @property
     def done(self) -> bool:
@@ -162,7 +207,8 @@ class Run:
         """Writes scalars (every loss term and diagnostic) to the logger, at the current agent step."""
         elapsed = self.elapsed
         scalars = {**scalars, "agent_steps_per_s": self.agent_steps / max(elapsed, 1e-9),
-                   "episodes": float(self.episodes)}
+                   "episodes": float(self.episodes), "skipped_updates": float(self.guard.skipped),
+                   "worker_restarts": float(self.worker_restarts)}
         if self.logger is not None:
             for name, value in scalars.items():
                 self.logger.log_scalar(name, float(value), step=self.agent_steps)
@@ -179,10 +225,39 @@ class Run:
     def checkpoint(self) -> Path:
         self._last_checkpoint = self.agent_steps
         counters = {"agent_steps": self.agent_steps, "updates": self.updates, "episodes": self.episodes,
-                    "stream": self.stream}
+                    "stream": self.stream, "worker_restarts": self.worker_restarts,
+                    "skipped_updates": self.guard.skipped}
+        config = json.loads(json.dumps(self.cfg.to_dict(), default=str))
         return save_checkpoint(checkpoint_path(self.dir), agent=self.agent, optimizer=self.optimizer,
                                counters=counters, curve=self.curve.state_dict(),
-                               extra={"trainer": self.trainer, "wall_s": self.elapsed})
+                               extra={"trainer": self.trainer, "wall_s": self.elapsed, "config": config})
+
+    def interrupted(self) -> TrainingInterrupted:
+        """After a SIGTERM/SIGINT: a checkpoint, and the exception that ends the run (raise it)."""
+        path = self.checkpoint()
+        self._bar.close()
+        error = TrainingInterrupted(self.stop.signum or 15, self.agent_steps, path)
+        logger.warning("%s", error)
+        return error
+
+    def worker_died(self, error: BaseException) -> bool:
+        """A worker process died: ``True`` to restart it (re-seeded), or checkpoint and ``False`` to stop.
+
+        Counts restarts against ``max_worker_restarts``; a stop that a signal asked
+        for is no death to restart (Slurm's SIGTERM reaches the workers too).
+        """
+        if self.stop.requested:
+            return False
+        if self.worker_restarts >= self.cfg.max_worker_restarts:
+            self.checkpoint()
+            logger.error("a worker died again (%s) after %d restarts; stopping with a checkpoint at %d agent steps",
+                         error, self.worker_restarts, self.agent_steps)
+            return False
+        self.worker_restarts += 1
+        self.stream += 1
+        logger.warning("a worker died (%s); restarting with re-seeded envs (%d of %d restarts)",
+                       error, self.worker_restarts, self.cfg.max_worker_restarts)
+        return True
 
     def finish(self) -> dict[str, Any]:
         """Final checkpoint (before the partial last window is closed, so a resume continues it) and summary."""
@@ -193,7 +268,8 @@ class Run:
             self.logger.experiment.save()
         summary = write_summary(self.dir / "summary.json", self.curve, agent_steps=self.agent_steps,
                                 wall_s=self.elapsed, trainer=self.trainer, agent=self.cfg.agent.name,
-                                maze=self.cfg.maze.name, updates=self.updates, episodes=self.episodes)
+                                maze=self.cfg.maze.name, updates=self.updates, episodes=self.episodes,
+                                skipped_updates=self.guard.skipped, worker_restarts=self.worker_restarts)
         logger.info("finished: %s", summary)
         return summary
 
