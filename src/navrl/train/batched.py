@@ -76,11 +76,16 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
             try:
                 for data in collector:
                     _update(run, cfg, data.reshape(-1, T).to(device), loss, optimizer, params, scale)
+                    if run.done or run.stop.requested:
+                        break  # (Slurm's SIGTERM may have killed the workers: no weights to send them)
+                    if _a_worker_died(collector):  # else the weight update would wait for its acknowledgement
+                        raise RuntimeError("a collector worker died")
                     copy_parameters(learner, agent)
                     collector.update_policy_weights_()
-                    if run.done or run.stop.requested:
-                        break
                     run.maybe_checkpoint()
+            except NonFiniteLossError:
+                run.checkpoint()  # the skipped updates left the parameters finite
+                raise
             except RuntimeError as err:
                 if not _a_worker_died(collector):
                     raise
@@ -89,9 +94,6 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
                         break
                     raise WorkerFailure(f"collector workers kept dying ({err}); the checkpoint at "
                                         f"{run.agent_steps} agent steps is intact: rerun to resume") from err
-            except NonFiniteLossError:
-                run.checkpoint()  # the skipped updates left the parameters finite
-                raise
             finally:
                 collector.shutdown()
     if run.stop.requested:

@@ -12,6 +12,7 @@ import inspect
 import math
 import types
 import typing
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -106,7 +107,7 @@ class TrainConfig:
     checkpoint_every: int = 25_000
     log_every: int = 10
     progress: bool = True
-    logger: str = "csv"
+    logger: Literal["", "csv", "tensorboard", "wandb", "mlflow"] = "csv"
     logger_options: dict[str, Any] = field(default_factory=dict)
     device: str = "cpu"
     max_nonfinite_updates: int = 10
@@ -142,14 +143,14 @@ def _where(name: str) -> str:
     return special.get(name, name if name in top else f"trainer.{name}")
 
 
-def _check_types(cfg: TrainConfig) -> None:
-    """Each field against its annotation: a string where a number belongs fails here, naming the key."""
-    hints = typing.get_type_hints(TrainConfig)
-    for f in dataclasses.fields(TrainConfig):
+def _check_types(cfg: Any, where: Callable[[str], str] = _where) -> None:
+    """Each field of a dataclass against its annotation: a string where a number belongs fails here, naming the key."""
+    hints = typing.get_type_hints(type(cfg))
+    for f in dataclasses.fields(cfg):
         value, hint = getattr(cfg, f.name), hints[f.name]
         if not _is_instance(value, hint):
             expected = _describe(hint)
-            raise ValueError(f"{_where(f.name)} must be {expected}, got {value!r} ({type(value).__name__})")
+            raise ValueError(f"{where(f.name)} must be {expected}, got {value!r} ({type(value).__name__})")
 
 
 def _is_instance(value: Any, hint: Any) -> bool:
@@ -236,12 +237,24 @@ def _check_names(cfg: TrainConfig) -> None:
     from pathlib import Path
 
     from navrl.envs import maze_names
+    from navrl.envs.maze_env import MazeConfig
     from navrl.models.agents import agent_config
 
-    agent_config(cfg.agent.name, **cfg.agent.options)  # unknown name or option: ValueError listing the valid ones
+    # Unknown name or option: ValueError listing the valid ones; then each option's type.
+    _check_types(agent_config(cfg.agent.name, **cfg.agent.options), lambda k: f"agent.options.{k}")
     name = cfg.maze.name
     if name not in maze_names() and not Path(name).is_file():
         raise ValueError(f"unknown maze {name!r}: use one of {', '.join(maze_names())} or the path of a layout file")
+    env_options = {k: v for k, v in cfg.maze.kwargs().items() if k not in ("size", "layout_seed")}
+    unknown = set(env_options) - {f.name for f in dataclasses.fields(MazeConfig)}
+    if unknown:
+        raise ValueError(f"unknown maze.options {sorted(unknown)}; valid: size, layout_seed (procedural) and "
+                         f"{', '.join(f.name for f in dataclasses.fields(MazeConfig))}")
+    try:
+        maze = MazeConfig(**env_options)  # its own range checks
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"maze.options: {err}") from err
+    _check_types(maze, lambda k: f"maze.options.{k}")
 
 
 def from_conf(conf: dict[str, Any]) -> TrainConfig:

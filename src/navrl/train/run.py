@@ -10,6 +10,7 @@ so collectors can pickle it into their worker processes.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import os
@@ -26,6 +27,7 @@ from tqdm import tqdm
 
 import navrl
 from navrl.models import Agent, make_agent
+from navrl.models.agents import agent_config
 from navrl.train.atomic import atomic_write_text, remove_stale_temporaries
 from navrl.train.checkpoint import (
     CheckpointError,
@@ -76,7 +78,20 @@ def make_worker_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], tra
 
 
 #: Settings a resumed run must share with the run it continues (the curve and the weights depend on them).
-RESUME_KEYS = ("maze", "agent", "trainer", "curve_window")
+RESUME_KEYS = ("maze", "agent", "trainer", "optimizer", "curve_window")
+
+
+def _resolved(key: str, value: Any) -> Any:
+    """A setting as it takes effect: an agent's full config, a maze without its ``null`` (default) options."""
+    try:
+        if key == "agent":
+            return dataclasses.asdict(agent_config(value["name"], **(value.get("options") or {})))
+        if key == "maze":
+            return {"name": value["name"], "options": {k: v for k, v in (value.get("options") or {}).items()
+                                                       if v is not None}}
+    except (TypeError, ValueError, KeyError):  # not a readable setting: compare as written
+        pass
+    return value
 
 
 def env_seed(seed: int, stream: int, index: int) -> int:
@@ -164,7 +179,7 @@ class Run:
         if not saved:
             return
         now = json.loads(json.dumps(self.cfg.to_dict(), default=str))
-        differ = [k for k in RESUME_KEYS if saved.get(k) != now.get(k)]
+        differ = [k for k in RESUME_KEYS if _resolved(k, saved.get(k)) != _resolved(k, now.get(k))]
         if differ:
             detail = "; ".join(f"{k}: {saved.get(k)!r} in the run, {now.get(k)!r} now" for k in differ)
             raise CheckpointError(f"{path} belongs to another run ({detail}); resume with the run's settings "

@@ -58,6 +58,8 @@ class WorkerFailure(RuntimeError):
 class GracefulStop:
     """Context manager that turns SIGTERM and SIGINT into a flag (:attr:`signum`) while it is active.
 
+    It also ignores SIGXFSZ, so that a file-size limit fails a checkpoint write
+    with an error (the previous checkpoint kept) rather than killing the trainer.
     Installs handlers only in the main thread (Python allows no other); elsewhere
     it is inert. The previous handlers come back on exit.
     """
@@ -85,6 +87,8 @@ class GracefulStop:
         if threading.current_thread() is threading.main_thread():
             for s in self.SIGNALS:
                 self._previous[s] = signal.signal(s, self._handle)
+            if hasattr(signal, "SIGXFSZ"):  # a file-size limit (ulimit -f) then fails a write with EFBIG
+                self._previous[signal.SIGXFSZ] = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
         return self
 
     def __exit__(self, *exc: Any) -> None:
@@ -93,13 +97,20 @@ class GracefulStop:
         self._previous.clear()
 
 
-def prepare_worker_process() -> None:
-    """In a worker process: ignore SIGINT and die with the parent (Linux). A no-op in the main process."""
+def prepare_worker_process(*, ignore_sigterm: bool = False) -> None:
+    """In a worker process: ignore SIGINT (and SIGTERM if asked) and die with the parent (Linux).
+
+    A no-op in the main process. A3C workers ignore SIGTERM too: their trainer
+    stops them through an event after its checkpoint, so a SIGTERM sent to the
+    whole job (Slurm's) does not kill them halfway through an update.
+    """
     import multiprocessing
 
     if multiprocessing.parent_process() is None:
         return  # an env factory called in the trainer itself keeps the trainer's handlers
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if ignore_sigterm:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
     if sys.platform.startswith("linux"):
         try:
             libc = ctypes.CDLL(None, use_errno=True)
