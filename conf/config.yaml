@@ -2,10 +2,13 @@
 # navrl.train.config.TrainConfig.from_conf and navrl.train.train.
 defaults:
   - maze: tiny
-  - agent: nav_a3c_d2
   - trainer: batched
   - logger: csv
+  # sweep above agent: sweep/random64 picks search_space/${agent}, an interpolation
+  # Hydra resolves only in this order (tests/train/test_sweep_conf.py); its
+  # override of the trainer wins over trainer above and loses to the command line.
   - sweep: none
+  - agent: nav_a3c_d2
   - _self_
 
 seed: 0

@@ -1,3 +1,3 @@
 # @package _global_
-# No sweep. The paper's 64-sample random search (SPEC section 5) lands with the
-# Optuna sweeper; a sweep config goes in this group and sets hydra.sweeper.
+# No sweep: Hydra's basic sweeper (a `-m` grid over comma lists). random64 is the
+# paper's 64-sample random search (docs/sweeps.md).

@@ -1,0 +1,5 @@
+# @package hydra.sweeper.params
+# nav_a3c_d1l: the weights of this agent's auxiliary heads (paper appendix B);
+# the shared space is in sweep/random64.yaml, this file is picked by the agent's name.
+loss.beta_d1: choice(3.33, 10, 33)
+loss.beta_l: choice(1, 3.33, 10)

@@ -1,0 +1,3 @@
+# @package hydra.sweeper.params
+# nav_a3c_rgbd: no auxiliary head with a sampled weight (sweep/random64.yaml holds the
+# shared space). The file is picked by the agent's name (docs/sweeps.md).

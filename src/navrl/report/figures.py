@@ -1,0 +1,109 @@
+"""Report figures: top-k learning curves (paper, Figure 3) and the sorted AUC of all replicas (appendix).
+
+One figure per maze, one colour per agent (the same colour in every figure of a
+report). Learning curves: the mean of the agent's top k runs by AUC, thick, and
+those k curves, thin, against agent steps (alignment: :mod:`navrl.report.groups`).
+Robustness: every ranked run's AUC, sorted from the highest down. Drawn on
+matplotlib's Agg canvas (no pyplot, no display); each figure is written in every
+format asked for (PNG and SVG by default).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from pathlib import Path
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from navrl.report.groups import TOP_K, Group
+from navrl.report.names import paper_name
+
+FORMATS = ("png", "svg")
+DPI = 120
+SIZE_IN = (7.0, 4.2)
+
+
+def maze_slug(maze: str) -> str:
+    """A file-name-safe form of a maze name or layout path."""
+    stem = Path(maze).stem if ("/" in maze or maze.endswith(".txt")) else maze
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", stem)
+
+
+def agent_colours(groups: Sequence[Group]) -> dict[str, str]:
+    """One matplotlib colour per agent label, stable across the figures of a report."""
+    agents = sorted({g.agent for g in groups})
+    return {a: f"C{i % 10}" for i, a in enumerate(agents)}
+
+
+def _save(fig: Figure, stem: Path, formats: Sequence[str]) -> list[Path]:
+    FigureCanvasAgg(fig)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for fmt in formats:
+        path = stem.with_suffix(f".{fmt}")
+        fig.savefig(path, dpi=DPI, bbox_inches="tight")
+        paths.append(path)
+    return paths
+
+
+def learning_curves(groups: Sequence[Group], maze: str, *, k: int = TOP_K,
+                    colours: dict[str, str] | None = None) -> Figure:
+    """Figure 3 style: per agent on ``maze``, the mean of its top ``k`` curves and the curves themselves."""
+    colours = colours or agent_colours(groups)
+    fig = Figure(figsize=SIZE_IN)
+    ax = fig.add_subplot()
+    for g in (g for g in groups if g.maze == maze):
+        top = g.top(k)
+        if not top:
+            continue
+        colour = colours[g.agent]
+        for run in top:
+            ax.plot(run.agent_steps, run.mean_return, color=colour, lw=0.8, alpha=0.35)
+        x, y = g.mean_curve(k)
+        label = f"{paper_name(g.agent)} (top {len(top)} of {len(g.ranked)})"
+        if len(x):
+            ax.plot(x, y, color=colour, lw=2.2, label=label)
+        else:  # the top curves do not overlap: no mean to draw, still a legend entry
+            ax.plot([], [], color=colour, lw=2.2, label=label)
+    ax.set_title(f"{maze}: mean of the top {k} runs by AUC (thick) and those runs (thin)")
+    ax.set_xlabel("agent steps")
+    ax.set_ylabel("mean episode return")
+    ax.grid(alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def auc_robustness(groups: Sequence[Group], maze: str, *, colours: dict[str, str] | None = None) -> Figure:
+    """The AUC of every replica of each agent on ``maze``, sorted by decreasing value."""
+    colours = colours or agent_colours(groups)
+    fig = Figure(figsize=SIZE_IN)
+    ax = fig.add_subplot()
+    for g in (g for g in groups if g.maze == maze):
+        if not g.ranked:
+            continue
+        aucs = [r.auc for r in g.ranked]  # already best first
+        ax.plot(range(1, len(aucs) + 1), aucs, marker="o", ms=3, lw=1.2, color=colours[g.agent],
+                label=f"{paper_name(g.agent)} ({len(aucs)} runs)")
+    ax.set_title(f"{maze}: AUC of every replica, sorted")
+    ax.set_xlabel("replica (sorted by AUC)")
+    ax.set_ylabel("AUC (mean return over the curve)")
+    ax.grid(alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def save_figures(groups: Sequence[Group], out: str | Path, *, k: int = TOP_K,
+                 formats: Sequence[str] = FORMATS) -> list[Path]:
+    """Writes ``curves_<maze>`` and ``auc_sorted_<maze>`` for every maze in ``groups``; returns the files."""
+    out = Path(out)
+    colours = agent_colours(groups)
+    written: list[Path] = []
+    for maze in sorted({g.maze for g in groups}):
+        slug = maze_slug(maze)
+        written += _save(learning_curves(groups, maze, k=k, colours=colours), out / f"curves_{slug}", formats)
+        written += _save(auc_robustness(groups, maze, colours=colours), out / f"auc_sorted_{slug}", formats)
+    return written
