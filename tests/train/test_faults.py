@@ -6,6 +6,7 @@ import csv
 import math
 import multiprocessing
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -263,16 +264,38 @@ def test_unwritable_run_dir_fails_before_training_with_the_fix(tmp_path) -> None
     assert blocker.read_text() == "not a folder"
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
-def test_read_only_run_dir_fails_with_the_fix(tmp_path) -> None:
+def _read_only(folder: Path):
+    """Makes ``folder`` read-only (``chattr +i`` for root, who ignores modes); returns the undo, or skips."""
+    if os.geteuid() != 0:
+        folder.chmod(0o555)
+        return lambda: folder.chmod(0o755)
+    if shutil.which("chattr") and subprocess.run(["chattr", "+i", str(folder)], capture_output=True).returncode == 0:
+        return lambda: subprocess.run(["chattr", "-i", str(folder)], check=True)
+    pytest.skip("no way to make a folder read-only for root here")
+
+
+def test_read_only_run_dir_fails_before_training_with_the_fix(tmp_path) -> None:
     run = tmp_path / "run"
     run.mkdir()
-    run.chmod(0o555)
+    undo = _read_only(run)
     try:
-        with pytest.raises(RunDirError, match="permission"):
+        with pytest.raises(RunDirError, match=r"could not write .*train_config.json: permission denied"):
             train(_config("batched", 100), run)
     finally:
-        run.chmod(0o755)
+        undo()
+
+
+def test_a_checkpoint_folder_turned_read_only_keeps_the_previous_checkpoint(tmp_path) -> None:
+    train(_config("batched", 40), tmp_path)
+    before = checkpoint_path(tmp_path).read_bytes()
+    undo = _read_only(checkpoint_path(tmp_path).parent)
+    try:
+        with pytest.raises(RunDirError, match=r"could not write .*last.pt: permission denied.*previous version is unchanged"):
+            train(_config("batched", 80), tmp_path)
+    finally:
+        undo()
+    assert checkpoint_path(tmp_path).read_bytes() == before
+    assert load_checkpoint(checkpoint_path(tmp_path))["counters"]["agent_steps"] == 40
 
 
 def test_a_full_disk_keeps_the_previous_checkpoint(tmp_path) -> None:
