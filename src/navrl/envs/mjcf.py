@@ -141,8 +141,9 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     visual = ET.SubElement(root, "visual")
     ET.SubElement(visual, "global", offwidth=str(width), offheight=str(height))
     # numquads=1 and a box floor (a plane is drawn as a grid of many quads) halve the
-    # frame time on software EGL.
-    ET.SubElement(visual, "quality", shadowsize="0", offsamples="0", numquads="1")
+    # frame time on software EGL. Spheres and cylinders (fruit, goal) of 16 x 8 facets
+    # instead of 28 x 16: render 0.43 -> 0.37 ms on static_small, no visible change at 84 px.
+    ET.SubElement(visual, "quality", shadowsize="0", offsamples="0", numquads="1", numslices="16", numstacks="8")
     ET.SubElement(visual, "headlight", ambient="0.55 0.55 0.55", diffuse="0.45 0.45 0.45", specular="0 0 0")
     # zfar: a view ray grazing the top of a far wall meets the sky ceiling at up to
     # (SKY_HEIGHT - EYE) / (WALL_HEIGHT - EYE) = 3 times that wall's distance.
