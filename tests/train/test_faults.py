@@ -325,6 +325,10 @@ def test_a_full_disk_keeps_the_previous_checkpoint(tmp_path) -> None:
 
 def test_a_half_written_temporary_is_never_taken_for_a_checkpoint(tmp_path) -> None:
     train(_config("batched", 40), tmp_path)
+    mask = os.umask(0o022)
+    os.umask(mask)
+    for name in ("checkpoints/last.pt", "summary.json", "train_config.json"):
+        assert (tmp_path / name).stat().st_mode & 0o777 == 0o666 & ~mask  # shared like any file, not 0600
     folder = checkpoint_path(tmp_path).parent
     (folder / ".last.pt.abc123.tmp").write_bytes(b"half a checkpoint")
     summary = train(_config("batched", 80), tmp_path)

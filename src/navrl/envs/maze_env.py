@@ -343,6 +343,11 @@ class MazeEnv(EnvBase):
         return self._goal_square
 
     @property
+    def env_steps(self) -> int:
+        """Env steps (60 Hz clock) since the last reset; a respawn cuts an action repeat short."""
+        return self._env_steps
+
+    @property
     def pose(self) -> tuple[float, float, float]:
         """Agent ``(x, y, yaw)`` in world coordinates (squares, radians)."""
         x, y, yaw = self.data.qpos

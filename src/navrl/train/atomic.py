@@ -35,6 +35,7 @@ def atomic_write(path: str | Path, write: Callable[[BinaryIO], None]) -> Path:
         with os.fdopen(fd, "wb") as f:
             write(f)
             f.flush()
+            os.chmod(tmp, 0o666 & ~_umask())  # mkstemp's 0600 would hide the run from other users
             os.fsync(f.fileno())
         os.replace(tmp, path)
     except OSError as err:
@@ -46,6 +47,12 @@ def atomic_write(path: str | Path, write: Callable[[BinaryIO], None]) -> Path:
             Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)  # the only way to read it is to set it
+    os.umask(mask)
+    return mask
 
 
 def atomic_write_text(path: str | Path, text: str) -> Path:
