@@ -31,6 +31,7 @@ GOAL_RADIUS = 0.45  # squares, agent centre to goal centre
 FRUIT_RADIUS = 0.4
 _HIDDEN_Z = -10.0
 _SCALAR = torch.Size([])
+_CPU = torch.device("cpu")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -294,6 +295,7 @@ class MazeEnv(EnvBase):
                 keys.LOOP_CLOSURE[1]: ints[0:1],
             },
             batch_size=_SCALAR,
+            device=_CPU,
         )
         truth = TensorDict._new_unsafe(
             {
@@ -307,6 +309,7 @@ class MazeEnv(EnvBase):
                 keys.FRUIT_EATEN[1]: flags[2:3],
             },
             batch_size=_SCALAR,
+            device=_CPU,
         )
         out = {
             keys.PIXELS: torch.from_numpy(self._render()),
@@ -319,7 +322,8 @@ class MazeEnv(EnvBase):
         if truncated is not None:
             out.update({keys.REWARD: floats[10:11], keys.DONE: flags[3:4], keys.TERMINATED: flags[4:5],
                         keys.TRUNCATED: flags[5:6]})
-        return TensorDict._new_unsafe(out, batch_size=_SCALAR)
+        # On the env's device already: TorchRL's step would otherwise cast (copy) it.
+        return TensorDict._new_unsafe(out, batch_size=_SCALAR, device=_CPU)
 
     def depth_at(self, x: float, y: float, yaw: float) -> np.ndarray:
         """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far."""
