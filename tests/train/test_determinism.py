@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import hashlib
+import contextlib
+import io
 import subprocess
 import sys
 
 import pytest
 import torch
 
-import navrl
-from navrl import keys
 from navrl.train import TrainConfig, load_checkpoint, train
 from navrl.train.checkpoint import checkpoint_path
 
@@ -50,14 +49,9 @@ print(h.hexdigest())
 
 
 def test_a_rollout_is_the_same_in_another_process() -> None:
-    here = subprocess.run([sys.executable, "-c", _ROLLOUT], capture_output=True, text=True, timeout=120)
-    assert here.returncode == 0, here.stderr
-    env = navrl.make_env("tiny", seed=5, width=32, height=32)
-    td = env.reset()
-    h = hashlib.sha256()
-    for a in torch.randint(0, 8, (40,), generator=torch.Generator().manual_seed(1)).tolist():
-        td.set(keys.ACTION, torch.tensor(a))
-        out, td = env.step_and_maybe_reset(td)
-        h.update(out["next", keys.PIXELS].numpy().tobytes())
-        h.update(out["next", "reward"].numpy().tobytes())
-    assert here.stdout.strip() == h.hexdigest()
+    there = subprocess.run([sys.executable, "-c", _ROLLOUT], capture_output=True, text=True, timeout=120)
+    assert there.returncode == 0, there.stderr
+    here = io.StringIO()
+    with contextlib.redirect_stdout(here):
+        exec(_ROLLOUT, {})
+    assert there.stdout.strip() == here.getvalue().strip() and len(here.getvalue().strip()) == 64

@@ -32,7 +32,7 @@ from navrl.evaluate.episodes import ENV_HZ, Episode
 from navrl.evaluate.loop_closure import FN, FP, TP, outcomes
 from navrl.train.atomic import atomic_write
 from navrl.evaluate.position_decoding import PositionDecoder, label_raster
-from navrl.view.maps import GOAL_RGB, square_colours
+from navrl.view.maps import GOAL_RGB, draw_squares
 from navrl.view.tour import depth_colormap
 
 DPI = 100
@@ -75,16 +75,7 @@ def save_png(fig: Figure, path: str | Path) -> Path:
 
 def draw_background(ax, layout: Layout) -> None:
     """The maze's walls, floor and cue panels (``navrl-view``'s map without its markers), under the data."""
-    n_rows, n_cols = layout.shape
-    ax.imshow(square_colours(layout), extent=(0, n_cols, 0, n_rows), origin="upper", interpolation="nearest",
-              zorder=0)
-    ax.set_xticks(np.arange(n_cols + 1), minor=True)
-    ax.set_yticks(np.arange(n_rows + 1), minor=True)
-    ax.grid(which="minor", color=(0, 0, 0, 0.12), linewidth=0.5)
-    ax.tick_params(which="both", length=0, labelbottom=False, labelleft=False)
-    ax.set_xlim(0, n_cols)
-    ax.set_ylim(0, n_rows)
-    ax.set_aspect("equal")
+    draw_squares(ax, layout)
 
 
 def segment_colours(n: int) -> list:

@@ -70,6 +70,20 @@ def map_figsize(layout: Layout) -> tuple[float, float]:
     return round(n_cols * per_square + LEGEND_WIDTH_IN, 2), round(max(n_rows * per_square, 4.0) + 1.4, 2)
 
 
+
+def draw_squares(ax, layout: Layout) -> None:
+    """The layout's squares (walls by region, floor, cue panels) with a faint grid, filling ``ax``."""
+    n_rows, n_cols = layout.shape
+    ax.imshow(square_colours(layout), extent=(0, n_cols, 0, n_rows), origin="upper", interpolation="nearest")
+    # Thin grid lines make single squares countable.
+    ax.set_xticks(np.arange(n_cols + 1), minor=True)
+    ax.set_yticks(np.arange(n_rows + 1), minor=True)
+    ax.grid(which="minor", color=(0, 0, 0, 0.12), linewidth=0.5)
+    ax.tick_params(which="both", length=0, labelbottom=False, labelleft=False)
+    ax.set_xlim(0, n_cols)
+    ax.set_ylim(0, n_rows)
+    ax.set_aspect("equal")
+
 def draw_map(ax, layout: Layout, *, positions: np.ndarray | None = None, breaks: np.ndarray | None = None,
              legend: bool = True) -> LineCollection | None:
     """Draw ``layout`` on ``ax``, and the trajectory ``positions`` ``(T, 2)`` coloured by time.
@@ -86,15 +100,7 @@ def draw_map(ax, layout: Layout, *, positions: np.ndarray | None = None, breaks:
         the trajectory's LineCollection (for a colour bar), or None.
     """
     n_rows, n_cols = layout.shape
-    ax.imshow(square_colours(layout), extent=(0, n_cols, 0, n_rows), origin="upper", interpolation="nearest")
-    # Thin grid lines make single squares countable.
-    ax.set_xticks(np.arange(n_cols + 1), minor=True)
-    ax.set_yticks(np.arange(n_rows + 1), minor=True)
-    ax.grid(which="minor", color=(0, 0, 0, 0.12), linewidth=0.5)
-    ax.tick_params(which="both", length=0, labelbottom=False, labelleft=False)
-    ax.set_xlim(0, n_cols)
-    ax.set_ylim(0, n_rows)
-    ax.set_aspect("equal")
+    draw_squares(ax, layout)
     size = max(30.0, 2200.0 / max(n_rows, n_cols))  # marker area in points^2, shrinking with the maze
 
     handles: list = []
