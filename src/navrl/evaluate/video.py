@@ -21,6 +21,7 @@ from navrl.evaluate.episodes import Episode
 from navrl.evaluate.figures import BELIEF_CMAP
 from navrl.evaluate.position_decoding import PositionDecoder, label_raster
 from navrl.view.maps import GOAL_RGB, fruit_rgb, map_raster
+from navrl.view.tour import draw_agent
 
 VIEW_TARGET_PX = 256
 HEADER_PX = 20
@@ -100,13 +101,7 @@ class EvalVideoFrames:
         if len(trail) > 1:
             draw.line(trail, fill=(40, 170, 255), width=max(1, px // 6))
         x, y = self._to_px(*ep.positions[t])
-        yaw = float(ep.headings[t])
-        reach = px * 1.2
-        for side in (-1, 1):  # the field of view's edges
-            a = yaw + side * self.hfov / 2
-            draw.line([(x, y), (x + reach * math.cos(a), y - reach * math.sin(a))], fill=(255, 255, 255), width=1)
-        rad = px * 0.3
-        draw.ellipse([x - rad, y - rad, x + rad, y + rad], fill=(40, 170, 255), outline=(255, 255, 255))
+        draw_agent(draw, x, y, float(ep.headings[t]), px=px, hfov=self.hfov, fill=(40, 170, 255))
         return m
 
     def _value_trace(self) -> tuple[np.ndarray, float, float] | None:

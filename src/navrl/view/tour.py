@@ -12,7 +12,7 @@ import dataclasses
 import logging
 import math
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import imageio.v2 as imageio
 import numpy as np
@@ -36,6 +36,17 @@ VIEW_TARGET_PX = 256  # first-person view height in the video, reached by an int
 HEADER_PX = 20
 STRIP_DPI = 100
 STRIP_PANEL_IN = 1.6
+
+
+def draw_agent(draw: Any, x: float, y: float, yaw: float, *, px: int, hfov: float, fill: tuple[int, int, int]) -> float:
+    """The agent on a PIL map: a disc at pixel ``(x, y)`` with its field of view's edges; returns the disc's radius."""
+    reach = px * 1.2
+    for side in (-1, 1):
+        a = yaw + side * hfov / 2
+        draw.line([(x, y), (x + reach * math.cos(a), y - reach * math.sin(a))], fill=(255, 255, 255), width=1)
+    r = px * 0.3
+    draw.ellipse([x - r, y - r, x + r, y + r], fill=fill, outline=(255, 255, 255))
+    return r
 
 
 @dataclasses.dataclass
@@ -242,12 +253,7 @@ class _VideoFrames:
             draw.line(trail, fill=(230, 60, 60), width=max(1, px // 6))
         x, y = self._to_px(*tour.positions[t])
         yaw = tour.headings[t]
-        reach = px * 1.2
-        for side in (-1, 1):  # the field of view's edges
-            a = yaw + side * self.hfov / 2
-            draw.line([(x, y), (x + reach * math.cos(a), y - reach * math.sin(a))], fill=(255, 255, 255), width=1)
-        r = px * 0.3
-        draw.ellipse([x - r, y - r, x + r, y + r], fill=(220, 30, 30), outline=(255, 255, 255))
+        r = draw_agent(draw, x, y, yaw, px=px, hfov=self.hfov, fill=(220, 30, 30))
         draw.line([(x, y), (x + r * 1.6 * math.cos(yaw), y - r * 1.6 * math.sin(yaw))], fill=(255, 255, 255),
                   width=max(1, px // 8))
         canvas.paste(m, (self.view_w + 8, HEADER_PX))
