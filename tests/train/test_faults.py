@@ -231,7 +231,7 @@ def test_sigterm_to_the_job_checkpoints_and_exits_143(tmp_path, trainer: str) ->
     proc = _start_cli(run, f"trainer={trainer}", "trainer.total_steps=100000")
     _wait_for(lambda: len(_curve_ends(run)) >= 2, proc)
     os.killpg(proc.pid, signal.SIGTERM)  # as Slurm does: every process of the job
-    assert proc.wait(timeout=60) == 128 + signal.SIGTERM
+    assert proc.wait(timeout=30) == 128 + signal.SIGTERM  # within Slurm's default KillWait
     log = (tmp_path / "run.log").read_text()
     assert "stopped by SIGTERM" in log and "Traceback" not in log
     counters = load_checkpoint(checkpoint_path(run))["counters"]
