@@ -48,6 +48,16 @@ def _save(fig: Figure, stem: Path, formats: Sequence[str]) -> list[Path]:
     return paths
 
 
+def _label(ax, title: str, xlabel: str, ylabel: str) -> None:
+    """Title, axis labels, a light grid, and a legend when something is labelled."""
+    ax.set_title(title)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="best", fontsize="small")
+
+
 def learning_curves(groups: Sequence[Group], maze: str, *, k: int = TOP_K,
                     colours: dict[str, str] | None = None) -> Figure:
     """Figure 3 style: per agent on ``maze``, the mean of its top ``k`` curves and the curves themselves."""
@@ -67,12 +77,8 @@ def learning_curves(groups: Sequence[Group], maze: str, *, k: int = TOP_K,
             ax.plot(x, y, color=colour, lw=2.2, label=label)
         else:  # the top curves do not overlap: no mean to draw, still a legend entry
             ax.plot([], [], color=colour, lw=2.2, label=label)
-    ax.set_title(f"{maze}: mean of the top {k} runs by AUC (thick) and those runs (thin)")
-    ax.set_xlabel("agent steps")
-    ax.set_ylabel("mean episode return")
-    ax.grid(alpha=0.3)
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="best", fontsize="small")
+    _label(ax, f"{maze}: mean of the top {k} runs by AUC (thick) and those runs (thin)", "agent steps",
+           "mean episode return")
     return fig
 
 
@@ -87,12 +93,7 @@ def auc_robustness(groups: Sequence[Group], maze: str, *, colours: dict[str, str
         aucs = [r.auc for r in g.ranked]  # already best first
         ax.plot(range(1, len(aucs) + 1), aucs, marker="o", ms=3, lw=1.2, color=colours[g.agent],
                 label=f"{paper_name(g.agent)} ({len(aucs)} runs)")
-    ax.set_title(f"{maze}: AUC of every replica, sorted")
-    ax.set_xlabel("replica (sorted by AUC)")
-    ax.set_ylabel("AUC (mean return over the curve)")
-    ax.grid(alpha=0.3)
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="best", fontsize="small")
+    _label(ax, f"{maze}: AUC of every replica, sorted", "replica (sorted by AUC)", "AUC (mean return over the curve)")
     return fig
 
 
