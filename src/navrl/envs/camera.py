@@ -8,11 +8,13 @@ EGL unless ``MUJOCO_GL`` names another backend, whatever the import order was.
 
 from __future__ import annotations
 
-import math
 import os
+from collections.abc import Sequence
 
 import mujoco
 import numpy as np
+
+from navrl.envs.culling import CULLED_GROUP, ViewCuller
 
 
 def _gl_context_class() -> type:
@@ -37,25 +39,25 @@ def _gl_context_class() -> type:
     return GLContext
 
 
-#: The geom group that culled geoms sit in while the scene is built (hidden by the camera's options).
-CULLED_GROUP = 5
-#: Extra half-angle (radians) a geom's bounding circle may lie outside the view and still be drawn.
-_CULL_MARGIN = 0.02
-
-
 class FirstPersonCamera:
     """Renders a model's named camera to ``(height, width, 3)`` uint8 RGB arrays.
 
-    Geoms whose bounding circle lies outside the camera's horizontal field of view,
-    and the geoms of the camera's own body, are left out of the scene: on software
-    EGL every geom costs a draw call whether or not it is in view (static_large:
-    114 geoms, most of them behind the agent). The camera must be level (it turns
-    about the vertical only), as the agent's is; the frame is the same pixel for
-    pixel (``tests/envs/test_camera.py``).
+    Geoms that cannot reach a pixel (outside the horizontal view, behind the
+    ``occluders``, or of the camera's own body) are left out of the scene: on software
+    EGL every geom costs a draw call whether or not it is seen (``navrl.envs.culling``).
+    The camera must be level (it turns about the vertical only), as the agent's is;
+    the frame is the same pixel for pixel (``tests/envs/test_camera.py``).
+
+    Args:
+        model: the compiled model.
+        width, height: image size.
+        camera: name of the model's camera.
+        cull: leave unseen geoms out of the scene.
+        occluders: ids of wall boxes that hide what is behind them (see ``ViewCuller``).
     """
 
     def __init__(self, model: mujoco.MjModel, width: int, height: int, camera: str = "eye", *,
-                 cull: bool = True) -> None:
+                 cull: bool = True, occluders: Sequence[int] = ()) -> None:
         self._model = model
         self._context = _gl_context_class()(width, height)
         self._context.make_current()
@@ -69,48 +71,30 @@ class FirstPersonCamera:
         self._camera.fixedcamid = model.camera(camera).id
         self._rect = mujoco.MjrRect(0, 0, width, height)
         self._shape = (height, width, 3)
-        self._cull = cull
-        self._groups = model.geom_group.copy()
-        self._own = model.geom_bodyid == model.cam_bodyid[self._camera.fixedcamid]
-        fovy = math.radians(float(model.cam_fovy[self._camera.fixedcamid]))
-        half_fov = math.atan(math.tan(fovy / 2) * width / height) + _CULL_MARGIN
-        self._sin_cos = (math.sin(half_fov), math.cos(half_fov))
+        self._culler = ViewCuller(model, self._camera.fixedcamid, width, height, occluders) if cull else None
         self._option.geomgroup[CULLED_GROUP] = 0
 
     def render(self, data: mujoco.MjData) -> np.ndarray:
         """The camera's view of ``data``'s state, top row first."""
         self._context.make_current()
-        if self._cull:
-            # Only while the scene is built: depth rays select geoms by group too.
-            self._model.geom_group[self._out_of_view(data)] = CULLED_GROUP
         try:
+            if self._culler is not None:
+                self._culler.hide(data)  # only while the scene is built: depth rays select by group too
             mujoco.mjv_updateScene(self._model, data, self._option, self._perturb, self._camera,
                                    mujoco.mjtCatBit.mjCAT_ALL, self._scene)
         finally:
-            if self._cull:
-                self._model.geom_group[:] = self._groups
+            if self._culler is not None:
+                self._culler.restore()
         mujoco.mjr_render(self._rect, self._scene, self._mjr)
         pixels = np.empty(self._shape, dtype=np.uint8)
         mujoco.mjr_readPixels(pixels, None, self._rect, self._mjr)
         return np.ascontiguousarray(pixels[::-1])  # OpenGL rows run bottom-up
 
-    def _out_of_view(self, data: mujoco.MjData) -> np.ndarray:
-        """Geoms that cannot appear in the frame: outside the horizontal view, or the camera's own body's.
-
-        The view is the wedge of half-angle ``a`` about the camera's forward ``f``
-        (left ``l``); it is the intersection of the half-planes ``n . p <= 0`` for the
-        edge normals ``n = -sin(a) f +- cos(a) l``. A geom's bounding circle (radius
-        ``r``) may reach into it only if ``n . p <= r`` for both.
-        """
-        cam = self._camera.fixedcamid
-        fx, fy = -data.cam_xmat[cam].reshape(3, 3)[:2, 2]  # a camera looks along its -z
-        norm = max(math.hypot(fx, fy), 1e-9)
-        fx, fy = fx / norm, fy / norm
-        s, c = self._sin_cos
-        normals = np.array([[-s * fx - c * fy, -s * fx + c * fy],
-                            [-s * fy + c * fx, -s * fy - c * fx]])  # columns: the two edge normals
-        reach = (data.geom_xpos[:, :2] - data.cam_xpos[cam, :2]) @ normals
-        return (reach > self._model.geom_rbound[:, None]).any(axis=1) | self._own
+    def culled(self, data: mujoco.MjData) -> np.ndarray:
+        """Mask over geoms left out of the frame of ``data`` (all False without culling)."""
+        if self._culler is None:
+            return np.zeros(self._model.ngeom, dtype=bool)
+        return self._culler.culled(data)
 
     def close(self) -> None:
         if self._mjr is not None:

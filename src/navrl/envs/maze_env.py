@@ -23,7 +23,7 @@ from navrl.envs.actions import ACTIONS, NUM_ACTIONS
 from navrl.envs.camera import FirstPersonCamera
 from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
 from navrl.envs.layout import Layout
-from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, Dynamics, build_mjcf
+from navrl.envs.mjcf import EYE_HEIGHT, FLOOR_GROUP, FRUIT_STYLE, WALL_GROUP, WALL_PREFIX, Dynamics, build_mjcf
 
 FRUIT_REWARD = {"apple": 1.0, "strawberry": 2.0, "lemon": -1.0, "melon": 10.0}
 GOAL_REWARD = 10.0
@@ -104,6 +104,7 @@ class MazeEnv(EnvBase):
         self.data = mujoco.MjData(self.model)
         self._camera: FirstPersonCamera | None = None  # made on first use, in the process that renders
         self._agent_body = self.model.body("agent").id
+        self._walls = [g for g in range(self.model.ngeom) if self.model.geom(g).name.startswith(WALL_PREFIX)]
         self._goal_geom = self.model.geom("goal").id
         self._fruit_geoms = [self.model.geom(f"fruit_{i}").id for i in range(len(layout.fruit))]
         self._fruit_kinds = [kind for _, _, kind in layout.fruit]
@@ -111,16 +112,18 @@ class MazeEnv(EnvBase):
         self._rays = depth_ray_directions(config.depth_shape, fovy_deg=config.fovy,
                                           aspect=config.width / config.height, band=config.depth_band)
         self._ray_group = np.zeros(6, dtype=np.uint8)
-        self._ray_group[WALL_GROUP] = 1
+        self._ray_group[[WALL_GROUP, FLOOR_GROUP]] = 1
         self._ray_dist = np.zeros(len(self._rays))
         self._ray_geom = np.zeros(len(self._rays), dtype=np.int32)
         self._loops = LoopClosureLabeler(config.eta1, config.eta2)
         self._spawn_xy = np.array([layout.to_world(r, c) for r, c in layout.spawns])
         self._floor = layout.floor
         self._goal_square: tuple[int, int] | None = None
-        self._goal_xy: np.ndarray | None = None
+        self._goal_xy: tuple[float, float] | None = None
         self._fruit_xy = np.zeros((len(self._fruit_geoms), 2))
         self._fruit_alive = np.zeros(len(self._fruit_geoms), dtype=bool)
+        self._alive: set[int] = set()  # the same, as indices, and positions as floats: for the hot path
+        self._fruit_at: list[tuple[float, float]] = [(0.0, 0.0)] * len(self._fruit_geoms)
         self._env_steps = 0
         self._make_spec()
         # Ray lengths exceed 1 off-axis; MuJoCo's cutoff is a world distance.
@@ -181,32 +184,37 @@ class MazeEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = int(tensordict.get(keys.ACTION))
-        self.data.ctrl[:] = ACTIONS[action]
+        model, data = self.model, self.data
+        data.ctrl[:] = ACTIONS[action]
         reward, goal, respawned, fruit = 0.0, False, False, False
+        env_steps = self._env_steps  # a local: every attribute set on an EnvBase goes through nn.Module
         for _ in range(self.config.action_repeat):
-            mujoco.mj_step(self.model, self.data, self.config.substeps)
-            self._env_steps += 1
+            mujoco.mj_step(model, data, self.config.substeps)
+            env_steps += 1
             r, g, s, f = self._collect()
             reward += r
             goal, respawned, fruit = goal or g, respawned or s, fruit or f
             # A respawn ends the action: the next observation is the fresh start.
-            if respawned or self._env_steps >= self.episode_steps:
+            if respawned or env_steps >= self.episode_steps:
                 break
-        if respawned:
-            mujoco.mj_forward(self.model, self.data)
+        self._env_steps = env_steps
+        # mj_step leaves poses from before its last integration: bring the geoms and the
+        # camera to the state observed (and eaten fruit out of sight) before rendering.
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_camlight(model, data)
         return self._observe(prev_action=action, reward=reward, goal=goal, respawned=respawned, fruit=fruit,
-                             reset_loops=respawned, truncated=self._env_steps >= self.episode_steps)
+                             reset_loops=respawned, truncated=env_steps >= self.episode_steps)
 
     def _collect(self) -> tuple[float, bool, bool, bool]:
         """Rewards of the current env step; respawns and refills as the task says."""
-        xy = self.data.qpos[:2]
+        x, y = self.data.qpos[:2].tolist()  # Python floats: a few scalar tests beat numpy's call overhead
         reward, goal, respawn, fruit = 0.0, False, False, False
-        if self._goal_xy is not None and np.hypot(*(xy - self._goal_xy)) < GOAL_RADIUS:
+        if self._goal_xy is not None and math.hypot(x - self._goal_xy[0], y - self._goal_xy[1]) < GOAL_RADIUS:
             reward += GOAL_REWARD
             goal = respawn = True
-        if self._fruit_alive.any():
-            near = self._fruit_alive & (np.hypot(*(self._fruit_xy - xy).T) < FRUIT_RADIUS)
-            for i in np.flatnonzero(near):
+        if self._alive:
+            for i in [i for i in self._alive if math.hypot(x - self._fruit_at[i][0], y - self._fruit_at[i][1])
+                      < FRUIT_RADIUS]:
                 reward += FRUIT_REWARD[self._fruit_kinds[i]]
                 self._set_fruit(i, alive=False)
                 fruit = True
@@ -235,7 +243,7 @@ class MazeEnv(EnvBase):
             self._goal_xy = None
             self.model.geom_pos[self._goal_geom, 2] = _HIDDEN_Z
         else:
-            self._goal_xy = np.array(layout.to_world(*goal))
+            self._goal_xy = tuple(float(v) for v in layout.to_world(*goal))
             self.model.geom_pos[self._goal_geom] = (*self._goal_xy, 0.45)
         if self.config.random_goal and self._fruit_geoms:
             free = [sq for sq in self._floor if sq != goal]
@@ -249,6 +257,11 @@ class MazeEnv(EnvBase):
 
     def _set_fruit(self, i: int, *, alive: bool) -> None:
         self._fruit_alive[i] = alive
+        if alive:
+            self._alive.add(i)
+            self._fruit_at[i] = tuple(self._fruit_xy[i].tolist())
+        else:
+            self._alive.discard(i)
         z = self._fruit_z[i] if alive else _HIDDEN_Z
         self.model.geom_pos[self._fruit_geoms[i]] = (*self._fruit_xy[i], z)
 
@@ -338,7 +351,8 @@ class MazeEnv(EnvBase):
 
     def _render(self) -> np.ndarray:
         if self._camera is None:
-            self._camera = FirstPersonCamera(self.model, self.config.width, self.config.height)
+            self._camera = FirstPersonCamera(self.model, self.config.width, self.config.height,
+                                             occluders=self._walls)
         return self._camera.render(self.data)
 
     @property

@@ -27,9 +27,11 @@ SKY_RGBA = "0.45 0.58 0.78 1"
 AGENT_RADIUS = 0.25
 AGENT_MASS = 1.0
 
-# Group 0: what the depth rays see (walls, floor). Group 1: props (fruit, goal, cues).
-# Group 3: the agent's own collision geom, never rendered.
-WALL_GROUP, PROP_GROUP, AGENT_GROUP = 0, 1, 3
+# Groups 0 and 2: what the depth rays see (walls; floor). Group 1: props (fruit, goal,
+# cues). Group 3: the agent's own collision geom, never rendered. The floor has its own
+# group so that the camera's horizontal culling rays test walls only.
+WALL_GROUP, PROP_GROUP, FLOOR_GROUP, AGENT_GROUP = 0, 1, 2, 3
+WALL_PREFIX = "wall_"  # name prefix of the wall boxes (the camera's occluders)
 
 # Per-region wall themes: (colour 1, colour 2) of a checker texture. Chosen to be
 # distinct in hue and brightness so views of different regions differ.
@@ -172,17 +174,10 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
                       texuniform="true", texrepeat="1 1")
 
     world = ET.SubElement(root, "worldbody")
-    ET.SubElement(world, "geom", name="floor", type="box", material="floor",
-                  size=f"{n_cols / 2} {n_rows / 2} 0.01", pos=f"{n_cols / 2} {n_rows / 2} -0.01",
-                  contype="0", conaffinity="0", group=str(WALL_GROUP))
-    # Not in WALL_GROUP: depth rays see walls only (a ray over the walls reads "far").
-    ET.SubElement(world, "geom", name="sky", type="box", material="sky", size="200 200 0.01",
-                  pos=f"{n_cols / 2} {n_rows / 2} {SKY_HEIGHT}", contype="0", conaffinity="0",
-                  group=str(PROP_GROUP))
     for i, (r, c, h, w, region) in enumerate(wall_boxes(layout)):
         x = c + w / 2
         y = n_rows - r - h / 2
-        ET.SubElement(world, "geom", name=f"wall_{i}", type="box", material=f"wall{region}",
+        ET.SubElement(world, "geom", name=f"{WALL_PREFIX}{i}", type="box", material=f"wall{region}",
                       size=f"{w / 2} {h / 2} {WALL_HEIGHT / 2}", pos=f"{x} {y} {WALL_HEIGHT / 2}",
                       contype="0", conaffinity="1", group=str(WALL_GROUP))
     _add_cue_panels(world, layout)
@@ -200,6 +195,15 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
         shape, size, _, z = FRUIT_STYLE[kind]
         ET.SubElement(world, "geom", name=f"fruit_{i}", type=shape, size=size, material=kind,
                       pos=f"{x} {y} {z}", contype="0", conaffinity="0", group=str(PROP_GROUP))
+    # Floor and sky last: drawn after the walls, most of their fragments fail the depth
+    # test early (render 0.41 -> 0.34 ms on static_small, the same frames).
+    ET.SubElement(world, "geom", name="floor", type="box", material="floor",
+                  size=f"{n_cols / 2} {n_rows / 2} 0.01", pos=f"{n_cols / 2} {n_rows / 2} -0.01",
+                  contype="0", conaffinity="0", group=str(FLOOR_GROUP))
+    # Not in WALL_GROUP or FLOOR_GROUP: a depth ray over the walls reads "far".
+    ET.SubElement(world, "geom", name="sky", type="box", material="sky", size="200 200 0.01",
+                  pos=f"{n_cols / 2} {n_rows / 2} {SKY_HEIGHT}", contype="0", conaffinity="0",
+                  group=str(PROP_GROUP))
     _add_agent(world, dynamics, fovy)
 
     actuator = ET.SubElement(root, "actuator")

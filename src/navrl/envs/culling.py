@@ -1,0 +1,203 @@
+"""Which geoms a level first-person camera cannot see: out of view, or behind a wall.
+
+On software EGL every geom in the scene costs a draw call and its fragments, seen or
+not (static_large: 114 geoms, about 46 of them inside the horizontal view on average
+and about 6 actually visible). ``ViewCuller`` finds the geoms that cannot reach a
+single pixel, so the camera leaves them out of the scene and the frame stays the same.
+
+Occlusion works column by column. The camera is level, so every pixel of image column
+``j`` looks along one horizontal direction ``d_j``, in one vertical plane. The
+occluders (the maze's wall boxes) all span the same heights ``[z0, z1]``, which hold
+the eye; in that plane the first occluder the horizontal ray along ``d_j`` meets, at
+distance ``r_j``, hides everything farther within ``[z0, z1]``, and no other occluder
+can show in that column. Hence: an occluder is drawn only if some column ray hits it,
+and a geom within the heights only if it comes nearer than ``r_j`` in some column it
+spans. One ``mj_multiRay`` over the image columns gives every ``r_j``.
+
+Margins keep the rasteriser's rounding from mattering. Where the first occluder
+changes between two neighbouring columns a wall edge lies between them, and the ray
+may pass that edge closer than the rasteriser resolves; both columns are cast again,
+``1/16`` pixel towards the edge, and what those rays see is kept too (the only frames
+that can differ show a wall through a gap under ``1/16`` pixel wide at a pixel
+centre). Distances carry a margin of ``_DISTANCE_MARGIN``. Geoms outside ``[z0, z1]``
+(floor, sky, anything on top of the walls) are only culled when their bounding circle
+lies outside the horizontal view. While rays are cast, geoms already known to be out
+of view sit in ``CULLED_GROUP``, so the rays do not test them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+#: The geom group that culled geoms sit in while the scene is built and the culling rays cast.
+CULLED_GROUP = 5
+#: Extra half-angle (radians) a geom's bounding circle may lie outside the view and still be drawn.
+_ANGLE_MARGIN = 0.02
+#: Extra distance (world units) a geom may lie behind the first wall of a column and still be drawn.
+_DISTANCE_MARGIN = 0.05
+#: How far (pixels) towards a wall edge the columns either side of it are cast again.
+_EDGE_NUDGE_PX = 1 / 16
+_FAR = 1e6
+
+
+class ViewCuller:
+    """The geoms a level camera cannot see in its next frame.
+
+    ``hide(data)`` moves them to ``CULLED_GROUP`` (which the camera does not draw)
+    and ``restore()`` puts every geom back in its group; ``culled(data)`` does both
+    and returns the mask.
+
+    Args:
+        model: the compiled model; its geom groups must not change while the culler is used.
+        camera: id of the camera; it must stay level (turn about the vertical only).
+        width, height: image size in pixels (the horizontal view depends on both).
+        occluders: ids of static, axis-aligned, opaque box geoms of the world body
+            that all span the same heights (a maze's walls). Empty: view culling only.
+
+    Raises:
+        ValueError: when an occluder is not such a box, or one sits in ``CULLED_GROUP``.
+    """
+
+    def __init__(self, model: mujoco.MjModel, camera: int, width: int, height: int,
+                 occluders: Sequence[int] = ()) -> None:
+        self._model = model
+        self._camera = camera
+        self._camera_body = int(model.cam_bodyid[camera])
+        self._groups = model.geom_group.copy()
+        self._own = model.geom_bodyid == self._camera_body
+        fovy = math.radians(float(model.cam_fovy[camera]))
+        self._tan_x = math.tan(fovy / 2) * width / height
+        half_fov = math.atan(self._tan_x) + _ANGLE_MARGIN
+        self._sin_cos = (math.sin(half_fov), math.cos(half_fov))
+        u = (2 * np.arange(width) + 1) / width - 1  # pixel-column centres, -1 (left) .. +1 (right)
+        self._ux = u * self._tan_x  # each column's rightward direction component, forward being 1
+        self._theta = np.arctan(self._ux)  # each column's rightward angle
+        self._nudge = 2 * _EDGE_NUDGE_PX / width * self._tan_x  # the nudge, in units of ``_ux``
+        self._dirs = np.zeros((2 * width, 3))
+        self._ray_dist = np.zeros(2 * width)
+        self._ray_geom = np.zeros(2 * width, dtype=np.int32)
+        self._occluders = np.asarray(sorted({int(g) for g in occluders}), dtype=np.int64)
+        self._is_occluder = np.zeros(model.ngeom + 1, dtype=bool)  # entry -1: a ray that hit nothing
+        self._is_occluder[self._occluders] = True
+        self._ray_group = np.zeros(mujoco.mjNGROUP, dtype=np.uint8)
+        self._band = (math.inf, -math.inf)
+        if self._occluders.size:
+            self._band = self._check_occluders(model, self._occluders)
+            self._ray_group[np.unique(self._groups[self._occluders])] = 1
+        self._box_centre = model.geom_pos[self._occluders, :2]
+        self._box_reach = model.geom_size[self._occluders, :2] + _DISTANCE_MARGIN
+
+    @staticmethod
+    def _check_occluders(model: mujoco.MjModel, occluders: np.ndarray) -> tuple[float, float]:
+        bad = [int(g) for g in occluders
+               if model.geom_type[g] != mujoco.mjtGeom.mjGEOM_BOX or model.geom_bodyid[g] != 0
+               or not np.allclose(model.geom_quat[g], (1, 0, 0, 0)) or model.geom_group[g] == CULLED_GROUP]
+        if bad:
+            names = [model.geom(g).name or f"geom {g}" for g in bad]
+            raise ValueError(f"occluders must be unrotated boxes of the world body outside group {CULLED_GROUP}; "
+                             f"not so: {names}")
+        bottom = model.geom_pos[occluders, 2] - model.geom_size[occluders, 2]
+        top = model.geom_pos[occluders, 2] + model.geom_size[occluders, 2]
+        if np.ptp(bottom) > 1e-9 or np.ptp(top) > 1e-9:
+            raise ValueError("occluders must all span the same heights (equal bottoms and tops)")
+        return float(bottom[0]), float(top[0])
+
+    def culled(self, data: mujoco.MjData) -> np.ndarray:
+        """Boolean mask over geoms: True where the geom cannot appear in the frame of ``data``."""
+        try:
+            return self.hide(data)
+        finally:
+            self.restore()
+
+    def restore(self) -> None:
+        """Every geom back in its own group."""
+        self._model.geom_group[:] = self._groups
+
+    def hide(self, data: mujoco.MjData) -> np.ndarray:
+        """Move the geoms ``data``'s frame cannot show to ``CULLED_GROUP``; returns their mask."""
+        xmat = data.cam_xmat[self._camera]
+        fx, fy = -float(xmat[2]), -float(xmat[5])  # a camera looks along its -z
+        norm = max(math.hypot(fx, fy), 1e-9)
+        fx, fy = fx / norm, fy / norm
+        eye = data.cam_xpos[self._camera]
+        culled = self._out_of_view(data, fx, fy)
+        culled |= self._own
+        groups = self._model.geom_group
+        groups[culled] = CULLED_GROUP
+        if not self._occluders.size or not self._band[0] <= eye[2] <= self._band[1]:
+            return culled
+        reach, seen = self._column_reach(data, eye, fx, fy)
+        hidden = self._is_occluder.copy()
+        hidden[seen] = False  # a ray that hit nothing marks entry -1, which is no geom
+        hidden = hidden[:-1]
+        # Other geoms within the occluders' heights: drawn only if nearer than the reach of a column they span.
+        z, rbound = data.geom_xpos[:, 2], self._model.geom_rbound
+        within = ~self._is_occluder[:-1] & ~culled & (z - rbound >= self._band[0]) & (z + rbound <= self._band[1])
+        idx = np.flatnonzero(within)
+        if idx.size:
+            dx, dy = data.geom_xpos[idx, 0] - eye[0], data.geom_xpos[idx, 1] - eye[1]
+            dist, radius = np.hypot(dx, dy), rbound[idx]
+            bearing = np.arctan2(dx * fy - dy * fx, dx * fx + dy * fy)  # rightward angle of the centre
+            half = np.arcsin(np.minimum(radius / np.maximum(dist, 1e-9), 1.0)) + 1e-3
+            spans = np.abs(self._theta - bearing[:, None]) <= half[:, None]
+            seen = (spans & (reach >= (dist - radius)[:, None])).any(axis=1) | (dist <= radius)
+            hidden[idx[~seen]] = True
+        groups[hidden] = CULLED_GROUP
+        culled |= hidden
+        return culled
+
+    def _column_reach(self, data: mujoco.MjData, eye: np.ndarray, fx: float,
+                      fy: float) -> tuple[np.ndarray, np.ndarray]:
+        """Distance to the first occluder along each column (inf: none) plus the margin, and the occluders seen."""
+        ux = self._ux
+        reach, geom = self._cast(data, eye, fx, fy, ux)
+        last = len(ux) - 1
+        # A wall edge lies between columns ``edge`` and ``edge + 1``; the image's own
+        # edges count as such too (what lies beyond them is not cast).
+        edge = np.flatnonzero(geom[1:] != geom[:-1])
+        cols = np.concatenate([edge, edge + 1, (0, last)])
+        towards = np.repeat((1.0, -1.0, -1.0, 1.0), (edge.size, edge.size, 1, 1))
+        # Where two walls meet, a third that touches both at the edge ties with them in
+        # depth there: keep every wall within the margin of these columns' hit points.
+        hit = geom[cols] >= 0
+        along = self._ray_dist[cols[hit]]  # the main cast's distances, in units of the direction
+        px = eye[0] + along * (fx + ux[cols[hit]] * fy)
+        py = eye[1] + along * (fy - ux[cols[hit]] * fx)
+        touching = ((np.abs(px[:, None] - self._box_centre[:, 0]) <= self._box_reach[:, 0])
+                    & (np.abs(py[:, None] - self._box_centre[:, 1]) <= self._box_reach[:, 1])).any(axis=0)
+        # Each of these columns nudged towards its edge: right for ``edge``, left for ``edge + 1``.
+        nudged = ux[cols] + towards * self._nudge
+        side_reach, side_geom = self._cast(data, eye, fx, fy, nudged)
+        np.maximum.at(reach, cols, side_reach)  # a column between two edges is nudged both ways
+        return reach, np.concatenate([geom, side_geom, self._occluders[touching]])
+
+    def _cast(self, data: mujoco.MjData, eye: np.ndarray, fx: float, fy: float,
+              ux: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Horizontal rays from the eye (forward plus ``ux`` rightward): reach, and the occluder hit (or -1)."""
+        n = len(ux)
+        dirs, dist, geom = self._dirs[:n], self._ray_dist[:n], self._ray_geom[:n]
+        dirs[:, 0] = fx + ux * fy  # rightward is (fy, -fx)
+        dirs[:, 1] = fy - ux * fx
+        mujoco.mj_multiRay(self._model, data, eye, dirs.ravel(), self._ray_group, 1, self._camera_body,
+                           geom, dist, None, n, _FAR)
+        hit = np.where((dist >= 0) & self._is_occluder[geom], geom, -1)
+        reach = np.where(hit >= 0, dist * np.sqrt(1 + ux * ux) + _DISTANCE_MARGIN, np.inf)
+        return reach, hit
+
+    def _out_of_view(self, data: mujoco.MjData, fx: float, fy: float) -> np.ndarray:
+        """Geoms whose bounding circle lies outside the horizontal view.
+
+        The view is the wedge of half-angle ``a`` about the camera's forward ``f``
+        (left ``l``); it is the intersection of the half-planes ``n . p <= 0`` for the
+        edge normals ``n = -sin(a) f +- cos(a) l``. A geom's bounding circle (radius
+        ``r``) may reach into it only if ``n . p <= r`` for both.
+        """
+        s, c = self._sin_cos
+        normals = np.array([[-s * fx - c * fy, -s * fx + c * fy],
+                            [-s * fy + c * fx, -s * fy - c * fx]])  # columns: the two edge normals
+        reach = (data.geom_xpos[:, :2] - data.cam_xpos[self._camera, :2]) @ normals
+        return (reach > self._model.geom_rbound[:, None]).any(axis=1)
