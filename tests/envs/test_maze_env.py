@@ -16,8 +16,8 @@ import navrl
 from navrl import keys
 from navrl.envs import MazeConfig, MazeEnv, maze_names, parse_layout
 from navrl.envs.actions import ACTION_NAMES
-from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes
-from navrl.envs.mjcf import AGENT_RADIUS
+from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
+from navrl.envs.mjcf import AGENT_RADIUS, EYE_HEIGHT, FLOOR_GROUP, WALL_GROUP
 
 SMALL = {"width": 16, "height": 16}
 FORWARD = ACTION_NAMES.index("forward")
@@ -176,6 +176,40 @@ def test_depth_against_a_hand_placed_wall():
     assert (env.step(TensorDict({keys.ACTION: torch.tensor(LOOK_LEFT)}, []))["next", *keys.DEPTH_CLASS].shape
             == (4, 16))
     assert depth_classes(centre).tolist() == [[expected] * 2] * 2
+
+
+@pytest.mark.parametrize("maze", ["static_small", "stairway_to_melon"])
+def test_depth_equals_a_ray_per_cell_against_walls_and_floor(maze):
+    """One horizontal ray per column gives the same depth as casting every cell's ray in 3D."""
+    env = navrl.make_env(maze, seed=0, width=32, height=24)
+    rays = depth_ray_directions(env.config.depth_shape, fovy_deg=env.config.fovy, aspect=32 / 24,
+                                band=env.config.depth_band)
+    groups = np.zeros(mujoco.mjNGROUP, dtype=np.uint8)
+    groups[[WALL_GROUP, FLOOR_GROUP]] = 1
+    dist, geom = np.zeros(len(rays)), np.zeros(len(rays), dtype=np.int32)
+    rng = np.random.default_rng(0)
+    env.reset()
+    for r, c in [env.layout.floor[i] for i in rng.choice(len(env.layout.floor), 40)]:
+        x, y = np.array(env.layout.to_world(r, c)) + rng.uniform(-0.2, 0.2, 2)
+        yaw = rng.uniform(-np.pi, np.pi)
+        rotation = np.array([[np.cos(yaw), -np.sin(yaw), 0], [np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
+        mujoco.mj_multiRay(env.model, env.data, np.array([x, y, EYE_HEIGHT]), (rays @ rotation.T).ravel(), groups,
+                           1, env.model.body("agent").id, geom, dist, None, len(rays), 1e3)
+        far = env.config.depth_far
+        expected = np.minimum(np.where(dist < 0, far, dist) / far, 1.0).reshape(env.config.depth_shape)
+        assert env.depth_at(x, y, yaw) == pytest.approx(expected, abs=1e-9)
+    env.close()
+
+
+def test_step_depth_equals_depth_at_the_pose():
+    """Steps take depth from the camera's culling rays; it is the depth ``depth_at`` casts on its own."""
+    env = navrl.make_env("static_large", seed=0, width=40, height=30)
+    td = env.reset()
+    for a in torch.randint(0, 8, (150,), generator=torch.Generator().manual_seed(0)):
+        td.set(keys.ACTION, a)
+        _, td = env.step_and_maybe_reset(td)
+        assert td[keys.DEPTH].numpy() == pytest.approx(env.depth_at(*env.pose).astype(np.float32), abs=1e-6)
+    env.close()
 
 
 def test_depth_classes_edges():

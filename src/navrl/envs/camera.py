@@ -54,10 +54,12 @@ class FirstPersonCamera:
         camera: name of the model's camera.
         cull: leave unseen geoms out of the scene.
         occluders: ids of wall boxes that hide what is behind them (see ``ViewCuller``).
+        probes: horizontal directions whose distance to the first occluder each render
+            measures as well (``probe_distances``; see ``ViewCuller``).
     """
 
     def __init__(self, model: mujoco.MjModel, width: int, height: int, camera: str = "eye", *,
-                 cull: bool = True, occluders: Sequence[int] = ()) -> None:
+                 cull: bool = True, occluders: Sequence[int] = (), probes: Sequence[float] = ()) -> None:
         self._model = model
         self._context = _gl_context_class()(width, height)
         self._context.make_current()
@@ -71,7 +73,8 @@ class FirstPersonCamera:
         self._camera.fixedcamid = model.camera(camera).id
         self._rect = mujoco.MjrRect(0, 0, width, height)
         self._shape = (height, width, 3)
-        self._culler = ViewCuller(model, self._camera.fixedcamid, width, height, occluders) if cull else None
+        self._culler = (ViewCuller(model, self._camera.fixedcamid, width, height, occluders, probes)
+                        if cull else None)
         self._option.geomgroup[CULLED_GROUP] = 0
 
     def render(self, data: mujoco.MjData) -> np.ndarray:
@@ -89,6 +92,11 @@ class FirstPersonCamera:
         pixels = np.empty(self._shape, dtype=np.uint8)
         mujoco.mjr_readPixels(pixels, None, self._rect, self._mjr)
         return np.ascontiguousarray(pixels[::-1])  # OpenGL rows run bottom-up
+
+    @property
+    def probe_distances(self) -> np.ndarray | None:
+        """Planar distances along the probes to the first occluder at the last render (None: not measured)."""
+        return None if self._culler is None else self._culler.probe_distances
 
     def culled(self, data: mujoco.MjData) -> np.ndarray:
         """Mask over geoms left out of the frame of ``data`` (all False without culling)."""

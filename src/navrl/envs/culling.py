@@ -49,7 +49,10 @@ class ViewCuller:
 
     ``hide(data)`` moves them to ``CULLED_GROUP`` (which the camera does not draw)
     and ``restore()`` puts every geom back in its group; ``culled(data)`` does both
-    and returns the mask.
+    and returns the mask. The same ray cast measures ``probes``: horizontal directions
+    from the eye whose planar distance to the first occluder ``hide`` leaves in
+    ``probe_distances`` (inf where there is none; None when the eye is outside the
+    occluders' heights), for callers that need it too (the maze's depth targets).
 
     Args:
         model: the compiled model; its geom groups must not change while the culler is used.
@@ -57,13 +60,15 @@ class ViewCuller:
         width, height: image size in pixels (the horizontal view depends on both).
         occluders: ids of static, axis-aligned, opaque box geoms of the world body
             that all span the same heights (a maze's walls). Empty: view culling only.
+        probes: rightward offsets of the probe directions, per unit of forward
+            distance; they must lie inside the horizontal view.
 
     Raises:
-        ValueError: when an occluder is not such a box, or one sits in ``CULLED_GROUP``.
+        ValueError: when an occluder is not such a box, or a probe is out of view.
     """
 
     def __init__(self, model: mujoco.MjModel, camera: int, width: int, height: int,
-                 occluders: Sequence[int] = ()) -> None:
+                 occluders: Sequence[int] = (), probes: Sequence[float] = ()) -> None:
         self._model = model
         self._camera = camera
         self._camera_body = int(model.cam_bodyid[camera])
@@ -74,12 +79,19 @@ class ViewCuller:
         half_fov = math.atan(self._tan_x) + _ANGLE_MARGIN
         self._sin_cos = (math.sin(half_fov), math.cos(half_fov))
         u = (2 * np.arange(width) + 1) / width - 1  # pixel-column centres, -1 (left) .. +1 (right)
+        self._width = width
         self._ux = u * self._tan_x  # each column's rightward direction component, forward being 1
         self._theta = np.arctan(self._ux)  # each column's rightward angle
         self._nudge = 2 * _EDGE_NUDGE_PX / width * self._tan_x  # the nudge, in units of ``_ux``
-        self._dirs = np.zeros((2 * width, 3))
-        self._ray_dist = np.zeros(2 * width)
-        self._ray_geom = np.zeros(2 * width, dtype=np.int32)
+        probes = np.asarray(probes, dtype=float).reshape(-1)
+        if probes.size and np.abs(probes).max() > self._tan_x:
+            raise ValueError(f"probes must lie inside the horizontal view (|offset| <= {self._tan_x:.3f})")
+        self._cast_ux = np.concatenate([self._ux, probes])  # the first cast: every column, then the probes
+        self._cast_norm = np.sqrt(1 + self._cast_ux**2)
+        self.probe_distances: np.ndarray | None = None
+        self._dirs = np.zeros((len(self._cast_ux) + 2 * width, 3))
+        self._ray_dist = np.zeros(len(self._dirs))
+        self._ray_geom = np.zeros(len(self._dirs), dtype=np.int32)
         self._occluders = np.asarray(sorted({int(g) for g in occluders}), dtype=np.int64)
         self._is_occluder = np.zeros(model.ngeom + 1, dtype=bool)  # entry -1: a ray that hit nothing
         self._is_occluder[self._occluders] = True
@@ -88,6 +100,9 @@ class ViewCuller:
         if self._occluders.size:
             self._band = self._check_occluders(model, self._occluders)
             self._ray_group[np.unique(self._groups[self._occluders])] = 1
+        # Rays test every geom of their groups; unless those hold occluders only, hits need filtering.
+        in_ray_groups = self._ray_group[self._groups].astype(bool) & ~self._own
+        self._filter_hits = bool((in_ray_groups & ~self._is_occluder[:-1]).any())
         self._box_centre = model.geom_pos[self._occluders, :2]
         self._box_reach = model.geom_size[self._occluders, :2] + _DISTANCE_MARGIN
 
@@ -127,7 +142,8 @@ class ViewCuller:
         culled = self._out_of_view(data, fx, fy)
         culled |= self._own
         groups = self._model.geom_group
-        groups[culled] = CULLED_GROUP
+        groups[culled] = CULLED_GROUP  # out of view, so out of every ray's way too
+        self.probe_distances = None
         if not self._occluders.size or not self._band[0] <= eye[2] <= self._band[1]:
             return culled
         reach, seen = self._column_reach(data, eye, fx, fy)
@@ -152,41 +168,48 @@ class ViewCuller:
 
     def _column_reach(self, data: mujoco.MjData, eye: np.ndarray, fx: float,
                       fy: float) -> tuple[np.ndarray, np.ndarray]:
-        """Distance to the first occluder along each column (inf: none) plus the margin, and the occluders seen."""
-        ux = self._ux
-        reach, geom = self._cast(data, eye, fx, fy, ux)
-        last = len(ux) - 1
+        """Distance to the first occluder along each column (inf: none) plus the margin, and the occluders seen.
+
+        Also sets ``probe_distances``.
+        """
+        width, ux = self._width, self._ux
+        dist, geom = self._cast(data, eye, fx, fy, self._cast_ux)
+        self.probe_distances = np.where(geom[width:] >= 0, dist[width:], np.inf)
+        geom = geom[:width].copy()  # the buffers are reused by the next cast
+        along = dist[:width].copy()  # in units of each column's direction, whose forward component is 1
+        reach = np.where(geom >= 0, along * self._cast_norm[:width] + _DISTANCE_MARGIN, np.inf)
         # A wall edge lies between columns ``edge`` and ``edge + 1``; the image's own
         # edges count as such too (what lies beyond them is not cast).
         edge = np.flatnonzero(geom[1:] != geom[:-1])
-        cols = np.concatenate([edge, edge + 1, (0, last)])
-        towards = np.repeat((1.0, -1.0, -1.0, 1.0), (edge.size, edge.size, 1, 1))
+        cols = np.concatenate([edge, edge + 1, (0, width - 1)])
         # Where two walls meet, a third that touches both at the edge ties with them in
         # depth there: keep every wall within the margin of these columns' hit points.
-        hit = geom[cols] >= 0
-        along = self._ray_dist[cols[hit]]  # the main cast's distances, in units of the direction
-        px = eye[0] + along * (fx + ux[cols[hit]] * fy)
-        py = eye[1] + along * (fy - ux[cols[hit]] * fx)
+        hit = cols[geom[cols] >= 0]
+        px = eye[0] + along[hit] * (fx + ux[hit] * fy)
+        py = eye[1] + along[hit] * (fy - ux[hit] * fx)
         touching = ((np.abs(px[:, None] - self._box_centre[:, 0]) <= self._box_reach[:, 0])
                     & (np.abs(py[:, None] - self._box_centre[:, 1]) <= self._box_reach[:, 1])).any(axis=0)
-        # Each of these columns nudged towards its edge: right for ``edge``, left for ``edge + 1``.
-        nudged = ux[cols] + towards * self._nudge
-        side_reach, side_geom = self._cast(data, eye, fx, fy, nudged)
+        # Each of these columns again, nudged towards its edge: right for ``edge``, left for ``edge + 1``.
+        nudged = np.concatenate([ux[edge] + self._nudge, ux[edge + 1] - self._nudge,
+                                 (ux[0] - self._nudge, ux[-1] + self._nudge)])
+        side_dist, side_geom = self._cast(data, eye, fx, fy, nudged)
+        side_reach = np.where(side_geom >= 0, side_dist * np.sqrt(1 + nudged * nudged) + _DISTANCE_MARGIN, np.inf)
         np.maximum.at(reach, cols, side_reach)  # a column between two edges is nudged both ways
         return reach, np.concatenate([geom, side_geom, self._occluders[touching]])
 
     def _cast(self, data: mujoco.MjData, eye: np.ndarray, fx: float, fy: float,
               ux: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Horizontal rays from the eye (forward plus ``ux`` rightward): reach, and the occluder hit (or -1)."""
+        """Horizontal rays from the eye (forward plus ``ux`` rightward): distances in units of the
+        direction, and the occluder hit (-1: none). Views of internal buffers, valid until the next cast."""
         n = len(ux)
         dirs, dist, geom = self._dirs[:n], self._ray_dist[:n], self._ray_geom[:n]
         dirs[:, 0] = fx + ux * fy  # rightward is (fy, -fx)
         dirs[:, 1] = fy - ux * fx
         mujoco.mj_multiRay(self._model, data, eye, dirs.ravel(), self._ray_group, 1, self._camera_body,
                            geom, dist, None, n, _FAR)
-        hit = np.where((dist >= 0) & self._is_occluder[geom], geom, -1)
-        reach = np.where(hit >= 0, dist * np.sqrt(1 + ux * ux) + _DISTANCE_MARGIN, np.inf)
-        return reach, hit
+        if self._filter_hits:
+            geom[~self._is_occluder[geom]] = -1
+        return dist, geom
 
     def _out_of_view(self, data: mujoco.MjData, fx: float, fy: float) -> np.ndarray:
         """Geoms whose bounding circle lies outside the horizontal view.

@@ -23,7 +23,7 @@ from navrl.envs.actions import ACTIONS, NUM_ACTIONS
 from navrl.envs.camera import FirstPersonCamera
 from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
 from navrl.envs.layout import Layout
-from navrl.envs.mjcf import EYE_HEIGHT, FLOOR_GROUP, FRUIT_STYLE, WALL_GROUP, WALL_PREFIX, Dynamics, build_mjcf
+from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, WALL_HEIGHT, WALL_PREFIX, Dynamics, build_mjcf
 
 FRUIT_REWARD = {"apple": 1.0, "strawberry": 2.0, "lemon": -1.0, "melon": 10.0}
 GOAL_REWARD = 10.0
@@ -81,6 +81,25 @@ class MazeConfig:
             raise ValueError(f"need depth_far > 0 and 0 < fovy < 180, got {self.depth_far!r}, {self.fovy!r}")
 
 
+class _DepthRays:
+    """The depth grid's rays, from ``(rows, cols, 3)`` directions (forward 1, left, up) in the eye's frame.
+
+    ``left`` holds each column's horizontal offset, ``floor`` each row's planar
+    distance to the floor (inf if it does not descend), ``over_top`` the planar
+    distance beyond which it passes over the walls (inf if it does not rise).
+    """
+
+    def __init__(self, directions: np.ndarray) -> None:
+        self.left = directions[0, :, 1].copy()
+        slope = directions[:, 0, 2][:, None]  # rise per unit of forward distance, per row
+        with np.errstate(divide="ignore"):
+            self.floor = np.where(slope < 0, EYE_HEIGHT / -slope, np.inf)
+            self.over_top = np.where(slope > 0, (WALL_HEIGHT - EYE_HEIGHT) / slope, np.inf)
+        self.dirs = np.zeros((len(self.left), 3))
+        self.dist = np.zeros(len(self.left))
+        self.geom = np.zeros(len(self.left), dtype=np.int32)
+
+
 class MazeEnv(EnvBase):
     """First-person navigation in a MuJoCo maze (Mirowski et al., 2017, section 4).
 
@@ -109,12 +128,9 @@ class MazeEnv(EnvBase):
         self._fruit_geoms = [self.model.geom(f"fruit_{i}").id for i in range(len(layout.fruit))]
         self._fruit_kinds = [kind for _, _, kind in layout.fruit]
         self._fruit_z = np.array([FRUIT_STYLE[k][3] for k in self._fruit_kinds])
-        self._rays = depth_ray_directions(config.depth_shape, fovy_deg=config.fovy,
-                                          aspect=config.width / config.height, band=config.depth_band)
-        self._ray_group = np.zeros(6, dtype=np.uint8)
-        self._ray_group[[WALL_GROUP, FLOOR_GROUP]] = 1
-        self._ray_dist = np.zeros(len(self._rays))
-        self._ray_geom = np.zeros(len(self._rays), dtype=np.int32)
+        self._depth_rays = _DepthRays(depth_ray_directions(config.depth_shape, fovy_deg=config.fovy,
+                                                          aspect=config.width / config.height,
+                                                          band=config.depth_band).reshape(*config.depth_shape, 3))
         self._loops = LoopClosureLabeler(config.eta1, config.eta2)
         self._spawn_xy = np.array([layout.to_world(r, c) for r, c in layout.spawns])
         self._floor = layout.floor
@@ -127,7 +143,9 @@ class MazeEnv(EnvBase):
         self._env_steps = 0
         self._make_spec()
         # Ray lengths exceed 1 off-axis; MuJoCo's cutoff is a world distance.
-        self._ray_cutoff = config.depth_far * float(np.linalg.norm(self._rays, axis=1).max()) + 1.0
+        self._ray_cutoff = config.depth_far * float(np.hypot(1.0, self._depth_rays.left).max()) + 1.0
+        self._wall_group = np.zeros(mujoco.mjNGROUP, dtype=np.uint8)
+        self._wall_group[WALL_GROUP] = 1
         self.set_seed(seed)
 
     # ----------------------------------------------------------------- specs
@@ -286,7 +304,10 @@ class MazeEnv(EnvBase):
         vx, vy, wz = self.data.qvel
         position = np.array([x, y])
         loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
-        depth = self.depth_at(x, y, yaw)
+        pixels = self._render()
+        # The camera's culling rays measured each depth column's first wall too (the same pose).
+        wall = self._camera.probe_distances
+        depth = self.depth_at(x, y, yaw) if wall is None else self._depth_from_walls(wall)
         # Small entries are views of three fresh arrays: one allocation each, not one
         # tensor per scalar (this method is on the hot path).
         floats = torch.from_numpy(np.array(
@@ -325,7 +346,7 @@ class MazeEnv(EnvBase):
             device=_CPU,
         )
         out = {
-            keys.PIXELS: torch.from_numpy(self._render()),
+            keys.PIXELS: torch.from_numpy(pixels),
             keys.VELOCITY: floats[0:6],
             keys.PREV_ACTION: torch.from_numpy(one_hot),
             keys.PREV_REWARD: floats[6:7],
@@ -339,20 +360,31 @@ class MazeEnv(EnvBase):
         return TensorDict._new_unsafe(out, batch_size=_SCALAR, device=_CPU)
 
     def depth_at(self, x: float, y: float, yaw: float) -> np.ndarray:
-        """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far."""
+        """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far.
+
+        The walls span ``[0, WALL_HEIGHT]`` above a floor at height 0 and the eye is
+        between, so each depth column needs one horizontal ray: a row's ray meets the
+        first wall that horizontal ray meets, at the same planar distance, unless it
+        has passed over the wall's top or hit the floor first.
+        """
+        rays = self._depth_rays
         cos, sin = math.cos(yaw), math.sin(yaw)
-        rotation = np.array([[cos, -sin, 0.0], [sin, cos, 0.0], [0.0, 0.0, 1.0]])
-        world = self._rays @ rotation.T
-        mujoco.mj_multiRay(self.model, self.data, np.array([x, y, EYE_HEIGHT]),
-                           world.ravel(), self._ray_group, 1, self._agent_body, self._ray_geom, self._ray_dist,
-                           None, len(world), self._ray_cutoff)
-        dist = np.where(self._ray_dist < 0, self.config.depth_far, self._ray_dist)
-        return np.minimum(dist / self.config.depth_far, 1.0).reshape(self.config.depth_shape)
+        rays.dirs[:, 0] = cos - rays.left * sin  # forward (cos, sin) plus left (-sin, cos) times the offset
+        rays.dirs[:, 1] = sin + rays.left * cos
+        mujoco.mj_multiRay(self.model, self.data, np.array([x, y, EYE_HEIGHT]), rays.dirs.ravel(), self._wall_group,
+                           1, self._agent_body, rays.geom, rays.dist, None, len(rays.left), self._ray_cutoff)
+        return self._depth_from_walls(np.where(rays.dist < 0, np.inf, rays.dist))  # forward 1: planar
+
+    def _depth_from_walls(self, wall: np.ndarray) -> np.ndarray:
+        """The normalised depth grid from each column's planar distance to its first wall (inf: none)."""
+        rays = self._depth_rays
+        depth = np.minimum(np.where(wall <= rays.over_top, wall, np.inf), rays.floor)
+        return np.minimum(depth * (1.0 / self.config.depth_far), 1.0)
 
     def _render(self) -> np.ndarray:
         if self._camera is None:
             self._camera = FirstPersonCamera(self.model, self.config.width, self.config.height,
-                                             occluders=self._walls)
+                                             occluders=self._walls, probes=-self._depth_rays.left)
         return self._camera.render(self.data)
 
     @property

@@ -27,9 +27,9 @@ SKY_RGBA = "0.45 0.58 0.78 1"
 AGENT_RADIUS = 0.25
 AGENT_MASS = 1.0
 
-# Groups 0 and 2: what the depth rays see (walls; floor). Group 1: props (fruit, goal,
-# cues). Group 3: the agent's own collision geom, never rendered. The floor has its own
-# group so that the camera's horizontal culling rays test walls only.
+# Group 0: the walls, what the depth rays and the camera's culling rays test. Group 1:
+# props (fruit, goal, cues, sky). Group 2: the floor. Group 3: the agent's own
+# collision geom, never rendered.
 WALL_GROUP, PROP_GROUP, FLOOR_GROUP, AGENT_GROUP = 0, 1, 2, 3
 WALL_PREFIX = "wall_"  # name prefix of the wall boxes (the camera's occluders)
 
@@ -200,7 +200,7 @@ def build_mjcf(layout: Layout, *, width: int, height: int, fovy: float = 90.0, s
     ET.SubElement(world, "geom", name="floor", type="box", material="floor",
                   size=f"{n_cols / 2} {n_rows / 2} 0.01", pos=f"{n_cols / 2} {n_rows / 2} -0.01",
                   contype="0", conaffinity="0", group=str(FLOOR_GROUP))
-    # Not in WALL_GROUP or FLOOR_GROUP: a depth ray over the walls reads "far".
+    # Not in WALL_GROUP: a depth ray over the walls reads "far".
     ET.SubElement(world, "geom", name="sky", type="box", material="sky", size="200 200 0.01",
                   pos=f"{n_cols / 2} {n_rows / 2} {SKY_HEIGHT}", contype="0", conaffinity="0",
                   group=str(PROP_GROUP))
