@@ -231,6 +231,17 @@ def test_loop_closure_hand_built_trajectory():
         LoopClosureLabeler(eta1=2.0, eta2=1.0)
 
 
+def test_loop_closure_matches_the_definition_on_a_random_walk():
+    rng = np.random.default_rng(0)
+    path = rng.normal(0.0, 0.3, (400, 2)).cumsum(axis=0)
+    labeler = LoopClosureLabeler(eta1=1.0, eta2=2.0, capacity=8)  # small: the buffer grows on the way
+    labels = [labeler.reset(path[0])] + [labeler.update(p) for p in path[1:]]
+    dist = np.linalg.norm(path[:, None] - path[None], axis=-1)
+    expected = [int(any(dist[t, a] <= 1.0 and (dist[t, a + 1 : t] > 2.0).any() for a in range(t)))
+                for t in range(len(path))]
+    assert labels == expected and 0 < sum(expected) < len(path)
+
+
 def test_loop_closure_resets_at_respawn():
     labeler = LoopClosureLabeler()
     for p in [(0, 0), (3, 0)]:

@@ -14,15 +14,18 @@ can show in that column. Hence: an occluder is drawn only if some column ray hit
 and a geom within the heights only if it comes nearer than ``r_j`` in some column it
 spans. One ``mj_multiRay`` over the image columns gives every ``r_j``.
 
-Margins keep the rasteriser's rounding from mattering. Where the first occluder
-changes between two neighbouring columns a wall edge lies between them, and the ray
-may pass that edge closer than the rasteriser resolves; both columns are cast again,
-``1/16`` pixel towards the edge, and what those rays see is kept too (the only frames
-that can differ show a wall through a gap under ``1/16`` pixel wide at a pixel
-centre). Distances carry a margin of ``_DISTANCE_MARGIN``. Geoms outside ``[z0, z1]``
-(floor, sky, anything on top of the walls) are only culled when their bounding circle
-lies outside the horizontal view. While rays are cast, geoms already known to be out
-of view sit in ``CULLED_GROUP``, so the rays do not test them.
+Margins keep the rasteriser's rounding from mattering. Distances carry a margin of
+``_DISTANCE_MARGIN``. Where two walls meet at a corner on a column's ray, a third wall
+touching that corner ties with them in depth and may win the pixel, so at every
+column where the first wall changes (and at the image's edge columns) the walls within
+the margin of the hit point are kept. What is left: a column ray passing a wall edge
+closer than the rasteriser resolves (1/256 pixel on llvmpipe) sees one side where the
+rasteriser may see the other, which the neighbouring column also sees unless it is a
+sliver under a pixel wide; no frame differed in 16,000 random-walk frames over four
+mazes nor in 1,260 frames aimed at wall corners (``tests/envs/test_camera.py``).
+Geoms outside ``[z0, z1]`` (floor, sky, anything on top of the walls) are only culled
+when their bounding circle lies outside the horizontal view. While rays are cast, geoms
+already known to be out of view sit in ``CULLED_GROUP``, so the rays do not test them.
 """
 
 from __future__ import annotations
@@ -39,8 +42,6 @@ CULLED_GROUP = 5
 _ANGLE_MARGIN = 0.02
 #: Extra distance (world units) a geom may lie behind the first wall of a column and still be drawn.
 _DISTANCE_MARGIN = 0.05
-#: How far (pixels) towards a wall edge the columns either side of it are cast again.
-_EDGE_NUDGE_PX = 1 / 16
 _FAR = 1e6
 
 
@@ -82,14 +83,13 @@ class ViewCuller:
         self._width = width
         self._ux = u * self._tan_x  # each column's rightward direction component, forward being 1
         self._theta = np.arctan(self._ux)  # each column's rightward angle
-        self._nudge = 2 * _EDGE_NUDGE_PX / width * self._tan_x  # the nudge, in units of ``_ux``
         probes = np.asarray(probes, dtype=float).reshape(-1)
         if probes.size and np.abs(probes).max() > self._tan_x:
             raise ValueError(f"probes must lie inside the horizontal view (|offset| <= {self._tan_x:.3f})")
         self._cast_ux = np.concatenate([self._ux, probes])  # the first cast: every column, then the probes
         self._cast_norm = np.sqrt(1 + self._cast_ux**2)
         self.probe_distances: np.ndarray | None = None
-        self._dirs = np.zeros((len(self._cast_ux) + 2 * width, 3))
+        self._dirs = np.zeros((len(self._cast_ux), 3))
         self._ray_dist = np.zeros(len(self._dirs))
         self._ray_geom = np.zeros(len(self._dirs), dtype=np.int32)
         self._occluders = np.asarray(sorted({int(g) for g in occluders}), dtype=np.int64)
@@ -175,32 +175,27 @@ class ViewCuller:
         width, ux = self._width, self._ux
         dist, geom = self._cast(data, eye, fx, fy, self._cast_ux)
         self.probe_distances = np.where(geom[width:] >= 0, dist[width:], np.inf)
-        geom = geom[:width].copy()  # the buffers are reused by the next cast
-        along = dist[:width].copy()  # in units of each column's direction, whose forward component is 1
+        geom = geom[:width]
+        along = dist[:width]  # in units of each column's direction, whose forward component is 1
         reach = np.where(geom >= 0, along * self._cast_norm[:width] + _DISTANCE_MARGIN, np.inf)
-        # A wall edge lies between columns ``edge`` and ``edge + 1``; the image's own
-        # edges count as such too (what lies beyond them is not cast).
+        # Where the first wall changes between two columns a wall edge lies between them,
+        # and where two walls meet a third may touch both and tie with them in depth (a
+        # column ray through the corner of two walls meets the third wall there too). Keep
+        # every wall within the margin of those columns' hit points, the image's edge
+        # columns included (their other neighbour is not cast).
         edge = np.flatnonzero(geom[1:] != geom[:-1])
         cols = np.concatenate([edge, edge + 1, (0, width - 1)])
-        # Where two walls meet, a third that touches both at the edge ties with them in
-        # depth there: keep every wall within the margin of these columns' hit points.
         hit = cols[geom[cols] >= 0]
         px = eye[0] + along[hit] * (fx + ux[hit] * fy)
         py = eye[1] + along[hit] * (fy - ux[hit] * fx)
         touching = ((np.abs(px[:, None] - self._box_centre[:, 0]) <= self._box_reach[:, 0])
                     & (np.abs(py[:, None] - self._box_centre[:, 1]) <= self._box_reach[:, 1])).any(axis=0)
-        # Each of these columns again, nudged towards its edge: right for ``edge``, left for ``edge + 1``.
-        nudged = np.concatenate([ux[edge] + self._nudge, ux[edge + 1] - self._nudge,
-                                 (ux[0] - self._nudge, ux[-1] + self._nudge)])
-        side_dist, side_geom = self._cast(data, eye, fx, fy, nudged)
-        side_reach = np.where(side_geom >= 0, side_dist * np.sqrt(1 + nudged * nudged) + _DISTANCE_MARGIN, np.inf)
-        np.maximum.at(reach, cols, side_reach)  # a column between two edges is nudged both ways
-        return reach, np.concatenate([geom, side_geom, self._occluders[touching]])
+        return reach, np.concatenate([geom, self._occluders[touching]])
 
     def _cast(self, data: mujoco.MjData, eye: np.ndarray, fx: float, fy: float,
               ux: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Horizontal rays from the eye (forward plus ``ux`` rightward): distances in units of the
-        direction, and the occluder hit (-1: none). Views of internal buffers, valid until the next cast."""
+        direction, and the occluder hit (-1: none); views of buffers the next cast overwrites."""
         n = len(ux)
         dirs, dist, geom = self._dirs[:n], self._ray_dist[:n], self._ray_geom[:n]
         dirs[:, 0] = fx + ux * fy  # rightward is (fy, -fx)

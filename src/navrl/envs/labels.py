@@ -50,15 +50,16 @@ class LoopClosureLabeler:
     """Online loop-closure labels over the positions since the last spawn.
 
     ``l_t = 1`` iff there is ``t' < t`` with ``|p_t - p_t'| <= eta1`` and ``t''`` in
-    ``(t', t)`` with ``|p_t - p_t''| > eta2``. Equivalently: with ``j`` the latest
-    earlier step farther than ``eta2``, some step before ``j`` lies within ``eta1``.
+    ``(t', t)`` with ``|p_t - p_t''| > eta2``. Equivalently: after the earliest step
+    within ``eta1``, some step lies farther than ``eta2``. Positions are kept as
+    complex numbers, so one query is a handful of array operations.
     """
 
     def __init__(self, eta1: float = 1.0, eta2: float = 2.0, capacity: int = 4096) -> None:
         if not 0 < eta1 < eta2:
             raise ValueError(f"loop closure needs 0 < eta1 < eta2, got eta1={eta1}, eta2={eta2}")
         self.eta1, self.eta2 = eta1, eta2
-        self._positions = np.zeros((capacity, 2))
+        self._positions = np.zeros(capacity, dtype=complex)
         self._n = 0
 
     def reset(self, position: np.ndarray) -> int:
@@ -68,15 +69,16 @@ class LoopClosureLabeler:
 
     def update(self, position: np.ndarray) -> int:
         """Append ``position`` and return its label."""
-        label = 0
-        if self._n > 1:
-            delta = self._positions[: self._n] - position
-            dist2 = np.einsum("ij,ij->i", delta, delta)  # squared distances: no sqrt needed
-            far = np.flatnonzero(dist2 > self.eta2**2)
-            if far.size and (dist2[: far[-1]] <= self.eta1**2).any():
+        here = complex(position[0], position[1])
+        n, label = self._n, 0
+        if n > 1:
+            dist = np.abs(self._positions[:n] - here)
+            near = dist <= self.eta1
+            first = int(near.argmax())
+            if near[first] and (dist[first + 1 :] > self.eta2).any():
                 label = 1
-        if self._n == len(self._positions):
+        if n == len(self._positions):
             self._positions = np.concatenate([self._positions, np.zeros_like(self._positions)])
-        self._positions[self._n] = position
-        self._n += 1
+        self._positions[n] = here
+        self._n = n + 1
         return label
