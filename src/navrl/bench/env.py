@@ -1,7 +1,8 @@
 """``navrl-bench env``: agent steps per second of the maze env, and where the time goes.
 
 One agent step is what training pays for: 4 physics-and-reward env steps, one 84 x 84
-RGB render, 64 depth rays, every label, and TorchRL's ``step_and_maybe_reset``.
+RGB render (with the culling rays, which also give the depth targets), every label,
+and TorchRL's ``step_and_maybe_reset``.
 Actions are uniform-random. Rates are medians over repeats; the two-process figure
 runs two envs in two processes at the same time and sums their rates.
 """
@@ -45,9 +46,15 @@ def steps_per_second(maze: str, steps: int, *, seed: int = 0, width: int = 84, h
 
 
 def breakdown(maze: str, steps: int, *, width: int = 84, height: int = 84) -> dict[str, float]:
-    """Milliseconds per agent step in each part, each part timed on its own."""
+    """Milliseconds per agent step in each part, each part timed on its own.
+
+    ``total`` and ``env_step_body`` step with random actions; the other parts are
+    timed at the poses of that rollout (set before each timing, untimed), so renders
+    see what a trajectory sees. ``render`` includes ``culling`` (the camera's rays,
+    which measure the depth targets' walls too).
+    """
     env, td, actions = _make(maze, 0, width, height)
-    x, y, yaw = env.pose
+    poses = []
 
     def timed(fn) -> float:
         fn(0)
@@ -56,24 +63,36 @@ def breakdown(maze: str, steps: int, *, width: int = 84, height: int = 84) -> di
             fn(i)
         return (time.perf_counter() - start) / steps * 1e3
 
+    def at_poses(fn) -> float:
+        total = 0.0
+        for qpos in poses:
+            env.data.qpos[:] = qpos
+            mujoco.mj_forward(env.model, env.data)
+            start = time.perf_counter()
+            fn()
+            total += time.perf_counter() - start
+        return total / len(poses) * 1e3
+
     def full(i):
         nonlocal td
         td.set(keys.ACTION, actions[i])
         _, td = env.step_and_maybe_reset(td)
+        poses.append(env.data.qpos.copy())
+
+    def body(i):
+        env._step(TensorDict({keys.ACTION: actions[steps + i]}, batch_size=()))
 
     n_physics = env.config.action_repeat * env.config.substeps
-    one = TensorDict({keys.ACTION: torch.tensor(4)}, batch_size=())
-    parts = {
-        "total": timed(full),
-        "env_step_body": timed(lambda i: env._step(one)),
-        "render": timed(lambda i: env._render()),
-        "depth_rays": timed(lambda i: env.depth_at(x, y, yaw)),
-        "physics": timed(lambda i: [mujoco.mj_step(env.model, env.data) for _ in range(n_physics)]),
-        "rewards": timed(lambda i: [env._collect() for _ in range(env.config.action_repeat)]),
-    }
+    parts = {"total": timed(full), "env_step_body": timed(body)}
+    env._render()
+    parts.update({
+        "render": at_poses(env._render),
+        "culling": at_poses(lambda: env._camera.culled(env.data)),
+        "physics": at_poses(lambda: [mujoco.mj_step(env.model, env.data) for _ in range(n_physics)]),
+        "rewards": at_poses(lambda: [env._collect() for _ in range(env.config.action_repeat)]),
+    })
     parts["torchrl_step_overhead"] = parts["total"] - parts["env_step_body"]
-    parts["observation_assembly"] = parts["env_step_body"] - sum(
-        parts[k] for k in ("render", "depth_rays", "physics", "rewards"))
+    parts["observation_assembly"] = parts["env_step_body"] - sum(parts[k] for k in ("render", "physics", "rewards"))
     env.close()
     return {k: round(v, 4) for k, v in parts.items()}
 
@@ -100,17 +119,27 @@ def parallel_steps_per_second(maze: str, steps: int, processes: int, *, width: i
 
 def run(mazes: tuple[str, ...] = ("static_small", "static_large"), *, steps: int = 2000, repeats: int = 5,
         width: int = 84, height: int = 84) -> dict:
-    """The env benchmark: per-maze single-process median, two-process scaling, breakdown."""
+    """The env benchmark: per-maze single-process median, two-process scaling, breakdown.
+
+    Repeats go round the mazes (one run of each, then the next round), so that the
+    mazes' medians see the same spells of a shared machine's speed.
+    """
+    single: dict[str, list[float]] = {maze: [] for maze in mazes}
+    double: dict[str, list[float]] = {maze: [] for maze in mazes}
+    for r in range(repeats):
+        for maze in mazes:
+            single[maze].append(steps_per_second(maze, steps, seed=r, width=width, height=height))
+    for _ in range(max(1, math.ceil(repeats / 2))):
+        for maze in mazes:
+            double[maze].append(parallel_steps_per_second(maze, steps, 2, width=width, height=height))
     result: dict = {"width": width, "height": height, "steps": steps, "repeats": repeats, "mazes": {}}
     for maze in mazes:
-        single = [steps_per_second(maze, steps, seed=r, width=width, height=height) for r in range(repeats)]
-        double = [parallel_steps_per_second(maze, steps, 2, width=width, height=height)
-                  for _ in range(max(1, math.ceil(repeats / 2)))]
         result["mazes"][maze] = {
-            "agent_steps_per_s": round(statistics.median(single), 1),
-            "runs": [round(r, 1) for r in single],
-            "two_process_agent_steps_per_s": round(statistics.median(double), 1),
-            "two_process_scaling": round(statistics.median(double) / statistics.median(single), 3),
+            "agent_steps_per_s": round(statistics.median(single[maze]), 1),
+            "runs": [round(r, 1) for r in single[maze]],
+            "two_process_agent_steps_per_s": round(statistics.median(double[maze]), 1),
+            "two_process_runs": [round(r, 1) for r in double[maze]],
+            "two_process_scaling": round(statistics.median(double[maze]) / statistics.median(single[maze]), 3),
             "ms_per_agent_step": breakdown(maze, min(steps, 1000), width=width, height=height),
         }
     return result

@@ -81,6 +81,11 @@ class MazeConfig:
             raise ValueError(f"need depth_far > 0 and 0 < fovy < 180, got {self.depth_far!r}, {self.fovy!r}")
 
 
+@dataclasses.dataclass
+class _Clock:
+    env_steps: int = 0  # env steps (60 Hz) since the last reset
+
+
 class _DepthRays:
     """The depth grid's rays, from ``(rows, cols, 3)`` directions (forward 1, left, up) in the eye's frame.
 
@@ -140,7 +145,7 @@ class MazeEnv(EnvBase):
         self._fruit_alive = np.zeros(len(self._fruit_geoms), dtype=bool)
         self._alive: set[int] = set()  # the same, as indices, and positions as floats: for the hot path
         self._fruit_at: list[tuple[float, float]] = [(0.0, 0.0)] * len(self._fruit_geoms)
-        self._env_steps = 0
+        self._clock = _Clock()  # mutable in place: setting an attribute of an EnvBase goes through nn.Module
         self._make_spec()
         # Ray lengths exceed 1 off-axis; MuJoCo's cutoff is a world distance.
         self._ray_cutoff = config.depth_far * float(np.hypot(1.0, self._depth_rays.left).max()) + 1.0
@@ -193,7 +198,7 @@ class MazeEnv(EnvBase):
     # ----------------------------------------------------------------- dynamics
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
         mujoco.mj_resetData(self.model, self.data)
-        self._env_steps = 0
+        self._clock.env_steps = 0
         self._draw_goal_and_fruit()
         self._spawn()
         mujoco.mj_forward(self.model, self.data)
@@ -205,7 +210,7 @@ class MazeEnv(EnvBase):
         model, data = self.model, self.data
         data.ctrl[:] = ACTIONS[action]
         reward, goal, respawned, fruit = 0.0, False, False, False
-        env_steps = self._env_steps  # a local: every attribute set on an EnvBase goes through nn.Module
+        env_steps = self._clock.env_steps
         for _ in range(self.config.action_repeat):
             mujoco.mj_step(model, data, self.config.substeps)
             env_steps += 1
@@ -215,7 +220,7 @@ class MazeEnv(EnvBase):
             # A respawn ends the action: the next observation is the fresh start.
             if respawned or env_steps >= self.episode_steps:
                 break
-        self._env_steps = env_steps
+        self._clock.env_steps = env_steps
         # mj_step leaves poses from before its last integration: bring the geoms and the
         # camera to the state observed (and eaten fruit out of sight) before rendering.
         mujoco.mj_kinematics(model, data)
@@ -395,7 +400,7 @@ class MazeEnv(EnvBase):
     @property
     def env_steps(self) -> int:
         """Env steps (60 Hz clock) since the last reset; a respawn cuts an action repeat short."""
-        return self._env_steps
+        return self._clock.env_steps
 
     @property
     def pose(self) -> tuple[float, float, float]:
