@@ -56,12 +56,17 @@ def breakdown(maze: str, steps: int, *, width: int = 84, height: int = 84) -> di
     env, td, actions = _make(maze, 0, width, height)
     poses = []
 
-    def timed(fn) -> float:
-        fn(0)
-        start = time.perf_counter()
+    def timed(*fns) -> list[float]:
+        """Each function's mean time over ``steps`` calls, the functions taking turns (same machine spells)."""
+        totals = [0.0] * len(fns)
+        for fn in fns:
+            fn(0)
         for i in range(steps):
-            fn(i)
-        return (time.perf_counter() - start) / steps * 1e3
+            for k, fn in enumerate(fns):
+                start = time.perf_counter()
+                fn(i)
+                totals[k] += time.perf_counter() - start
+        return [t / steps * 1e3 for t in totals]
 
     def at_poses(fn) -> float:
         total = 0.0
@@ -83,7 +88,8 @@ def breakdown(maze: str, steps: int, *, width: int = 84, height: int = 84) -> di
         env._step(TensorDict({keys.ACTION: actions[steps + i]}, batch_size=()))
 
     n_physics = env.config.action_repeat * env.config.substeps
-    parts = {"total": timed(full), "env_step_body": timed(body)}
+    total, step_body = timed(full, body)
+    parts = {"total": total, "env_step_body": step_body}
     env._render()
     parts.update({
         "render": at_poses(env._render),
