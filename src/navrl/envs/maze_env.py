@@ -141,10 +141,9 @@ class MazeEnv(EnvBase):
         self._floor = layout.floor
         self._goal_square: tuple[int, int] | None = None
         self._goal_xy: tuple[float, float] | None = None
-        self._fruit_xy = np.zeros((len(self._fruit_geoms), 2))
-        self._fruit_alive = np.zeros(len(self._fruit_geoms), dtype=bool)
-        self._alive: set[int] = set()  # the same, as indices, and positions as floats: for the hot path
-        self._fruit_at: list[tuple[float, float]] = [(0.0, 0.0)] * len(self._fruit_geoms)
+        # Python floats and a set: the reward test runs every env step, where numpy's call overhead dominates.
+        self._fruit_xy: list[tuple[float, float]] = [(0.0, 0.0)] * len(self._fruit_geoms)
+        self._alive: set[int] = set()  # indices of the fruit not yet eaten
         self._clock = _Clock()  # mutable in place: setting an attribute of an EnvBase goes through nn.Module
         self._make_spec()
         # Ray lengths exceed 1 off-axis; MuJoCo's cutoff is a world distance.
@@ -236,7 +235,7 @@ class MazeEnv(EnvBase):
             reward += GOAL_REWARD
             goal = respawn = True
         if self._alive:
-            for i in [i for i in self._alive if math.hypot(x - self._fruit_at[i][0], y - self._fruit_at[i][1])
+            for i in [i for i in self._alive if math.hypot(x - self._fruit_xy[i][0], y - self._fruit_xy[i][1])
                       < FRUIT_RADIUS]:
                 reward += FRUIT_REWARD[self._fruit_kinds[i]]
                 self._set_fruit(i, alive=False)
@@ -252,7 +251,7 @@ class MazeEnv(EnvBase):
         return reward, goal, respawn, fruit
 
     def _positive_fruit_left(self) -> bool:
-        return any(alive and FRUIT_REWARD[k] > 0 for alive, k in zip(self._fruit_alive, self._fruit_kinds))
+        return any(FRUIT_REWARD[self._fruit_kinds[i]] > 0 for i in self._alive)
 
     def _draw_goal_and_fruit(self) -> None:
         layout = self.layout
@@ -275,14 +274,12 @@ class MazeEnv(EnvBase):
         else:
             squares = [(r, c) for r, c, _ in layout.fruit]
         for i, sq in enumerate(squares):
-            self._fruit_xy[i] = layout.to_world(*sq)
+            self._fruit_xy[i] = tuple(float(v) for v in layout.to_world(*sq))
             self._set_fruit(i, alive=True)
 
     def _set_fruit(self, i: int, *, alive: bool) -> None:
-        self._fruit_alive[i] = alive
         if alive:
             self._alive.add(i)
-            self._fruit_at[i] = tuple(self._fruit_xy[i].tolist())
         else:
             self._alive.discard(i)
         z = self._fruit_z[i] if alive else _HIDDEN_Z
@@ -410,8 +407,7 @@ class MazeEnv(EnvBase):
 
     def fruit_state(self) -> list[tuple[float, float, str, bool]]:
         """Every fruit of the episode: ``(x, y, kind, alive)``."""
-        return [(float(x), float(y), kind, bool(alive))
-                for (x, y), kind, alive in zip(self._fruit_xy, self._fruit_kinds, self._fruit_alive)]
+        return [(x, y, kind, i in self._alive) for i, ((x, y), kind) in enumerate(zip(self._fruit_xy, self._fruit_kinds))]
 
     def render_view(self) -> np.ndarray:
         """The current first-person RGB view, ``(height, width, 3)`` uint8."""
