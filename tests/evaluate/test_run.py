@@ -125,21 +125,16 @@ def test_a_corrupt_checkpoint_is_refused_and_left_alone(run) -> None:
     assert ckpt.read_bytes() == b"not a checkpoint"
 
 
-def test_a_run_of_an_unknown_agent_is_refused(run) -> None:
+@pytest.mark.parametrize("agent, message", [
+    ("nav_a3c_d9", "unknown agent 'nav_a3c_d9'.*navrl version that trained it"),  # no such agent
+    ("nav_a3c_d2", "retrain the run.*written for agent 'nav_a3c_d1d2l'.*not 'nav_a3c_d2'"),  # another agent's weights
+])
+def test_a_run_whose_agent_does_not_fit_is_refused(run, agent: str, message: str) -> None:
     path = run / "train_config.json"
     values = json.loads(path.read_text())
-    values["agent"]["name"] = "nav_a3c_d9"
+    values["agent"]["name"] = agent
     path.write_text(json.dumps(values))
-    with pytest.raises(EvalError, match="unknown agent 'nav_a3c_d9'.*navrl version that trained it"):
-        evaluate(EvalConfig(run_dir=str(run), episodes=1))
-
-
-def test_a_checkpoint_of_another_agent_is_refused(run) -> None:
-    path = run / "train_config.json"
-    values = json.loads(path.read_text())
-    values["agent"]["name"] = "nav_a3c_d2"
-    path.write_text(json.dumps(values))
-    with pytest.raises(EvalError, match="retrain the run.*written for agent 'nav_a3c_d1d2l'.*not 'nav_a3c_d2'"):
+    with pytest.raises(EvalError, match=message):
         evaluate(EvalConfig(run_dir=str(run), episodes=1))
 
 

@@ -101,8 +101,9 @@ class ViewCuller:
             self._band = self._check_occluders(model, self._occluders)
             self._ray_group[np.unique(self._groups[self._occluders])] = 1
         # Rays test every geom of their groups; unless those hold occluders only, hits need filtering.
+        self._others = ~self._is_occluder[:-1]  # the geoms that hide nothing
         in_ray_groups = self._ray_group[self._groups].astype(bool) & ~self._own
-        self._filter_hits = bool((in_ray_groups & ~self._is_occluder[:-1]).any())
+        self._filter_hits = bool((in_ray_groups & self._others).any())
         self._box_centre = model.geom_pos[self._occluders, :2]
         self._box_reach = model.geom_size[self._occluders, :2] + _DISTANCE_MARGIN
 
@@ -152,7 +153,7 @@ class ViewCuller:
         hidden = hidden[:-1]
         # Other geoms within the occluders' heights: drawn only if nearer than the reach of a column they span.
         z, rbound = data.geom_xpos[:, 2], self._model.geom_rbound
-        within = ~self._is_occluder[:-1] & ~culled & (z - rbound >= self._band[0]) & (z + rbound <= self._band[1])
+        within = self._others & ~culled & (z - rbound >= self._band[0]) & (z + rbound <= self._band[1])
         idx = np.flatnonzero(within)
         if idx.size:
             dx, dy = data.geom_xpos[idx, 0] - eye[0], data.geom_xpos[idx, 1] - eye[1]
