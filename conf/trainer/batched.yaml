@@ -6,7 +6,7 @@
 trainer:
   name: batched
   total_steps: 150000
-  chunk_len: 20          # ours; paper (A3C): 50 or 75 per worker update. 8 x 20 = 160 steps per update
+  chunk_len: 10          # ours; paper (A3C): 50 or 75 per worker update. 16 x 10 = 160 steps per update
   lr: 3e-4               # ours, for Adam (the paper's RMSProp range is [1e-4, 5e-4])
   anneal_lr: true
   optimizer: adam        # ours (docs/training.md, "Defaults"); rmsprop = A3C's shared RMSProp
@@ -15,7 +15,7 @@ trainer:
   max_grad_norm: 40.0
   loss_scale: chunk_sum  # sum the loss over the chunk's steps, as A3C does
   num_workers: 2         # collector processes; null = CPU count
-  envs_per_worker: 4     # rows = num_workers x envs_per_worker
+  envs_per_worker: 8     # rows = num_workers x envs_per_worker; one batched env (and policy call) per worker
   collector: sync        # sync (on-policy) or async
   checkpoint_every: 25000
   log_every: 10

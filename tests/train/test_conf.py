@@ -52,7 +52,8 @@ def test_defaults_and_overrides(hydra_conf) -> None:
                          "maze.options.width=32"])
     assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == ("tiny", "nav_a3c_d2", "batched")
     assert cfg.total_steps == 1234 and cfg.loss["beta_d2"] == 3.33 and cfg.logger == "tensorboard"
-    assert cfg.maze.kwargs()["width"] == 32 and cfg.chunk_len == 20 and cfg.max_grad_norm == 40.0
+    assert cfg.maze.kwargs()["width"] == 32 and cfg.chunk_len == 10 and cfg.max_grad_norm == 40.0
+    assert cfg.envs_per_worker == 8
     assert isinstance(cfg.lr, float) and cfg.rmsprop_eps == 1e-5 and cfg.optimizer == "adam"
     assert cfg.loss["entropy_coeff"] == 1e-2  # set by the trainer group
     a3c = _train_config(["trainer=a3c"])

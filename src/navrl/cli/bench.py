@@ -30,7 +30,7 @@ def _train(args: argparse.Namespace) -> dict:
     from navrl.bench.train import run
 
     return run(tuple(args.trainers), maze=args.maze, steps=args.steps, repeats=args.repeats, width=args.width,
-               height=args.height)
+               height=args.height, overrides=tuple(args.overrides))
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> None:
     train.add_argument("--repeats", type=int, default=3)
     train.add_argument("--width", type=int, default=84)
     train.add_argument("--height", type=int, default=84)
+    train.add_argument("overrides", nargs="*", default=[],
+                       help="navrl-train overrides for every trainer, e.g. trainer.device=cuda trainer.num_workers=15")
     train.set_defaults(fn=_train)
     for p in (env, model, train):
         p.add_argument("--out", default=None, help="JSON path (default benchmarks/results/<what>.json)")

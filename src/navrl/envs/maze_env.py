@@ -14,7 +14,7 @@ import math
 import mujoco
 import numpy as np
 import torch
-from tensordict import TensorDict, TensorDictBase
+from tensordict import TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
@@ -24,14 +24,13 @@ from navrl.envs.camera import FirstPersonCamera
 from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
 from navrl.envs.layout import Layout
 from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, WALL_HEIGHT, WALL_PREFIX, Dynamics, build_mjcf
+from navrl.envs.observation import StepArrays
 
 FRUIT_REWARD = {"apple": 1.0, "strawberry": 2.0, "lemon": -1.0, "melon": 10.0}
 GOAL_REWARD = 10.0
 GOAL_RADIUS = 0.45  # squares, agent centre to goal centre
 FRUIT_RADIUS = 0.4
 _HIDDEN_Z = -10.0
-_SCALAR = torch.Size([])
-_CPU = torch.device("cpu")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -50,6 +49,8 @@ class MazeConfig:
         fovy: vertical field of view in degrees.
         substeps: physics steps per env step.
         eta1, eta2: loop-closure thresholds in squares.
+        truth: include the ``truth`` sub-dict (position, cell, events: for metrics and
+            analysis; training leaves it out, since neither the loss nor the curve reads it).
     """
 
     width: int = 84
@@ -64,6 +65,7 @@ class MazeConfig:
     substeps: int = 2
     eta1: float = 1.0
     eta2: float = 2.0
+    truth: bool = True
     dynamics: Dynamics = Dynamics()
 
     def __post_init__(self) -> None:
@@ -71,6 +73,8 @@ class MazeConfig:
             value = getattr(self, name)
             if not isinstance(value, int) or value <= 0:
                 raise ValueError(f"{name} must be a positive integer, got {value!r}")
+        if not isinstance(self.truth, bool):
+            raise ValueError(f"truth must be true or false, got {self.truth!r}")
         if self.episode_steps is not None and (not isinstance(self.episode_steps, int) or self.episode_steps <= 0):
             raise ValueError(f"episode_steps must be a positive integer of env steps, got {self.episode_steps!r}")
         if len(self.depth_shape) != 2 or min(self.depth_shape) <= 0:
@@ -158,7 +162,7 @@ class MazeEnv(EnvBase):
         n_cells = self.layout.shape[0] * self.layout.shape[1]
         g_rows, g_cols = self.layout.position_grid
         flag = Categorical(2, shape=(1,), dtype=torch.bool)
-        self.observation_spec = Composite(
+        spec = Composite(
             {
                 keys.PIXELS: Bounded(0, 255, (cfg.height, cfg.width, 3), dtype=torch.uint8),
                 keys.VELOCITY: Unbounded((6,), dtype=torch.float32),
@@ -185,6 +189,9 @@ class MazeEnv(EnvBase):
                 ),
             }
         )
+        if not cfg.truth:
+            del spec[keys.TRUTH]
+        self.observation_spec = spec
         self.action_spec = Categorical(NUM_ACTIONS, shape=())
         self.reward_spec = Unbounded((1,), dtype=torch.float32)
         self.done_spec = Composite(
@@ -196,16 +203,31 @@ class MazeEnv(EnvBase):
 
     # ----------------------------------------------------------------- dynamics
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
+        out = self._arrays(1)
+        self._reset_world(out, 0)
+        return out.tensordict(single=True, step=False, truth=self.config.truth)
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        out = self._arrays(1)
+        self._step_world(int(tensordict.get(keys.ACTION)), out, 0)
+        return out.tensordict(single=True, step=True, truth=self.config.truth)
+
+    def _arrays(self, n: int) -> StepArrays:
+        cfg = self.config
+        return StepArrays.empty(n, cfg.height, cfg.width, cfg.depth_shape)
+
+    def _reset_world(self, out: StepArrays, i: int) -> None:
+        """A new episode; its first observation goes to row ``i`` of ``out``."""
         mujoco.mj_resetData(self.model, self.data)
         self._clock.env_steps = 0
         self._draw_goal_and_fruit()
         self._spawn()
         mujoco.mj_forward(self.model, self.data)
-        return self._observe(prev_action=None, reward=0.0, goal=False, respawned=True, fruit=False,
-                             reset_loops=True)
+        self._sense(out, i, prev_action=None, reward=0.0, goal=False, respawned=True, fruit=False,
+                    reset_loops=True, truncated=False)
 
-    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
-        action = int(tensordict.get(keys.ACTION))
+    def _step_world(self, action: int, out: StepArrays, i: int) -> None:
+        """One agent step with ``action``; observation, reward and flags go to row ``i`` of ``out``."""
         model, data = self.model, self.data
         data.ctrl[:] = ACTIONS[action]
         reward, goal, respawned, fruit = 0.0, False, False, False
@@ -224,8 +246,8 @@ class MazeEnv(EnvBase):
         # camera to the state observed (and eaten fruit out of sight) before rendering.
         mujoco.mj_kinematics(model, data)
         mujoco.mj_camlight(model, data)
-        return self._observe(prev_action=action, reward=reward, goal=goal, respawned=respawned, fruit=fruit,
-                             reset_loops=respawned, truncated=env_steps >= self.episode_steps)
+        self._sense(out, i, prev_action=action, reward=reward, goal=goal, respawned=respawned, fruit=fruit,
+                    reset_loops=respawned, truncated=env_steps >= self.episode_steps)
 
     def _collect(self) -> tuple[float, bool, bool, bool]:
         """Rewards of the current env step; respawns and refills as the task says."""
@@ -297,69 +319,31 @@ class MazeEnv(EnvBase):
         self.data.qvel[:] = 0.0
 
     # ----------------------------------------------------------------- sensing
-    def _observe(self, *, prev_action: int | None, reward: float, goal: bool, respawned: bool, fruit: bool,
-                 reset_loops: bool, truncated: bool | None = None) -> TensorDictBase:
-        """The observation, targets and truth; with ``truncated``, also reward and done flags."""
+    def _sense(self, out: StepArrays, i: int, *, prev_action: int | None, reward: float, goal: bool,
+               respawned: bool, fruit: bool, reset_loops: bool, truncated: bool) -> None:
+        """Writes the observation, targets, truth and step flags of the current state to row ``i``."""
         layout = self.layout
         x, y, yaw = self.data.qpos
         cos, sin = math.cos(yaw), math.sin(yaw)
         vx, vy, wz = self.data.qvel
         position = np.array([x, y])
         loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
-        pixels = self._render()
+        out.pixels[i] = self._render()
         # The camera's culling rays measured each depth column's first wall too (the same pose).
         wall = self._camera.probe_distances
         depth = self.depth_at(x, y, yaw) if wall is None else self._depth_from_walls(wall)
-        # Small entries are views of three fresh arrays: one allocation each, not one
-        # tensor per scalar (this method is on the hot path).
-        floats = torch.from_numpy(np.array(
-            [cos * vx + sin * vy, -sin * vx + cos * vy, 0.0, 0.0, 0.0, wz,  # velocity, agent frame
-             reward, x, y, math.remainder(yaw, 2 * math.pi), reward], dtype=np.float32))
+        out.depth[i] = depth
+        out.depth_class[i] = depth_classes(depth)
+        out.floats[i] = (cos * vx + sin * vy, -sin * vx + cos * vy, 0.0, 0.0, 0.0, wz,  # velocity, agent frame
+                         reward, x, y, math.remainder(yaw, 2 * math.pi), reward)
         goal_cell = -1 if self._goal_square is None else layout.cell_index(*self._goal_square)
-        ints = torch.from_numpy(np.array(
-            [loop, layout.cell_index(*layout.to_square(x, y)), layout.position_class(x, y), goal_cell],
-            dtype=np.int64))
+        out.ints[i] = (loop, layout.cell_index(*layout.to_square(x, y)), layout.position_class(x, y), goal_cell)
         # goal, respawned, fruit, then done, terminated, truncated (episodes only truncate).
-        flags = torch.from_numpy(np.array([goal, respawned, fruit, bool(truncated), False, bool(truncated)]))
-        one_hot = np.zeros(NUM_ACTIONS, dtype=np.float32)
+        out.flags[i] = (goal, respawned, fruit, truncated, False, truncated)
+        one_hot = out.one_hot[i]
+        one_hot[:] = 0.0
         if prev_action is not None:
             one_hot[prev_action] = 1.0
-        targets = TensorDict._new_unsafe(
-            {
-                keys.DEPTH[1]: torch.from_numpy(depth.astype(np.float32)),
-                keys.DEPTH_CLASS[1]: torch.from_numpy(depth_classes(depth)),
-                keys.LOOP_CLOSURE[1]: ints[0:1],
-            },
-            batch_size=_SCALAR,
-            device=_CPU,
-        )
-        truth = TensorDict._new_unsafe(
-            {
-                keys.POSITION[1]: floats[7:9],
-                keys.HEADING[1]: floats[9:10],
-                keys.CELL[1]: ints[1],
-                keys.POSITION_CLASS[1]: ints[2],
-                keys.GOAL_CELL[1]: ints[3],
-                keys.GOAL_REACHED[1]: flags[0:1],
-                keys.RESPAWNED[1]: flags[1:2],
-                keys.FRUIT_EATEN[1]: flags[2:3],
-            },
-            batch_size=_SCALAR,
-            device=_CPU,
-        )
-        out = {
-            keys.PIXELS: torch.from_numpy(pixels),
-            keys.VELOCITY: floats[0:6],
-            keys.PREV_ACTION: torch.from_numpy(one_hot),
-            keys.PREV_REWARD: floats[6:7],
-            keys.TARGETS: targets,
-            keys.TRUTH: truth,
-        }
-        if truncated is not None:
-            out.update({keys.REWARD: floats[10:11], keys.DONE: flags[3:4], keys.TERMINATED: flags[4:5],
-                        keys.TRUNCATED: flags[5:6]})
-        # On the env's device already: TorchRL's step would otherwise cast (copy) it.
-        return TensorDict._new_unsafe(out, batch_size=_SCALAR, device=_CPU)
 
     def depth_at(self, x: float, y: float, yaw: float) -> np.ndarray:
         """Normalised planar depth grid seen from pose ``(x, y, yaw)``; sky counts as far.

@@ -27,6 +27,7 @@ from torchrl.modules import ProbabilisticActor
 from torchrl.modules.utils import get_primers_from_module
 
 from navrl import keys
+from navrl.models.actor import Actor
 from navrl.models.cores import make_lstm_core, make_nav_core
 from navrl.models.encoder import make_encoder
 from navrl.models.heads import DepthHead, LoopClosureHead, RewardPredictionHead
@@ -169,11 +170,14 @@ class Agent(TensorDictModuleBase):
             default_interaction_type=InteractionType.RANDOM,
         )
         self.__dict__["value"] = TensorDictSequential(*trunk, value_head)
+        self.__dict__["actor"] = Actor(self)
         self.in_keys = self._network.in_keys
         self.out_keys = self._network.out_keys
 
     policy: ProbabilisticActor
     value: TensorDictSequential
+    #: The policy for collectors: same parameters and actions, only the action and next recurrent state written.
+    actor: Actor
 
     @property
     def recurrent(self) -> bool:

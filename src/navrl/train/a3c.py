@@ -217,7 +217,7 @@ def _worker(rank: int, stream: int, cfg: TrainConfig, shared: Agent, stats: list
         loss = make_loss(local, seed=cfg.seed + rank, **cfg.loss)
         guard = NonFiniteGuard(cfg.max_nonfinite_updates)
         T = cfg.chunk_len
-        collector = Collector(env, local.policy, frames_per_batch=T, total_frames=-1, split_trajs=False)
+        collector = Collector(env, local.actor, frames_per_batch=T, total_frames=-1, split_trajs=False)
         local_params = list(local.parameters())
         shared_params = list(shared.parameters())
         scale = T if cfg.loss_scale == "chunk_sum" else 1
@@ -249,7 +249,7 @@ def _worker(rank: int, stream: int, cfg: TrainConfig, shared: Agent, stats: list
             else:
                 conn.send(("skipped", first_nonfinite(losses, grad_norm)))
             # A3C: start the next chunk from the shared parameters. The collector
-            # acts with local.policy, whose parameters these are (copied in place).
+            # acts with local.actor, whose parameters these are (copied in place).
             with torch.no_grad():
                 for ps, pl in zip(shared_params, local_params):
                     pl.copy_(ps)

@@ -19,8 +19,11 @@ back into the CPU agent whose shared weights the collector workers act with.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import logging
+import os
+from collections.abc import Iterator
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -73,9 +76,13 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     with run.stop:
         while not run.done and not run.stop.requested:
             collector = make_collector(cfg, agent, stream=run.stream)
+            # TorchRL leaves the trainer cpu_count - workers threads (at least one). A sync
+            # collector's workers wait while the learner updates, so the update may use every core.
+            threads = (os.cpu_count() or 1) if cfg.collector == "sync" else torch.get_num_threads()
             try:
                 for data in collector:
-                    _update(run, cfg, data.reshape(-1, T).to(device), loss, optimizer, params, scale)
+                    with _threads(threads):
+                        _update(run, cfg, data.reshape(-1, T).to(device), loss, optimizer, params, scale)
                     if run.done or run.stop.requested:
                         break  # (Slurm's SIGTERM may have killed the workers: no weights to send them)
                     if _a_worker_died(collector):  # else the weight update would wait for its acknowledgement
@@ -119,6 +126,17 @@ def _update(run: Run, cfg: TrainConfig, data: Any, loss: Any, optimizer: torch.o
     optimizer.zero_grad(set_to_none=True)
     if run.updates % cfg.log_every == 0 or run.done:
         run.log({**loss_scalars(losses), "grad_norm": float(grad_norm), "lr": lr})
+
+
+@contextlib.contextmanager
+def _threads(n: int) -> Iterator[None]:
+    """Torch's intra-op threads set to ``n`` for the block."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 def _a_worker_died(collector: Any) -> bool:
@@ -170,7 +188,7 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
     kwargs: dict[str, Any] = {"cat_results": "stack"} if sync else {}
     collector = collector_cls(
         env_fns,
-        agent.policy,
+        agent.actor,  # the lean collection policy: the same parameters and actions as agent.policy
         # Sync: one batch holds every worker's rows; async: one worker's rows.
         frames_per_batch=(workers if sync else 1) * per_worker * T,
         total_frames=-1,

@@ -99,7 +99,7 @@ class TrainConfig:
     max_grad_norm: float = 40.0
     loss_scale: Literal["chunk_sum", "mean"] = "chunk_sum"
     num_workers: int | None = 2
-    envs_per_worker: int = 4
+    envs_per_worker: int = 8
     collector: Literal["sync", "async"] = "sync"
     loss: dict[str, Any] = field(default_factory=dict)
     seed: int = 0

@@ -2,10 +2,10 @@
 
 :class:`Run` owns what a run leaves on disk — ``curve.csv``, ``summary.json``,
 ``checkpoints/last.pt``, the TorchRL logger's scalars — and the counters; it
-resumes from the last checkpoint when there is one. :func:`make_train_env` builds
-one training env (the maze, the agent's ``InitTracker`` and recurrent-state
-primers, and a ``RewardSum`` for episode returns); it is a module-level function
-so collectors can pickle it into their worker processes.
+resumes from the last checkpoint when there is one. :func:`make_train_envs` builds
+the training envs of one process (the maze worlds, the agent's ``InitTracker`` and
+recurrent-state primers, and a ``RewardSum`` for episode returns); it is a
+module-level function so collectors can pickle it into their worker processes.
 """
 
 from __future__ import annotations
@@ -16,12 +16,11 @@ import logging
 import os
 import sys
 import time
-from functools import partial
 from pathlib import Path
 from typing import Any
 
 import torch
-from torchrl.envs import Compose, EnvBase, RewardSum, SerialEnv, Transform, TransformedEnv
+from torchrl.envs import Compose, EnvBase, RewardSum, Transform, TransformedEnv
 from torchrl.record.loggers import Logger, get_logger
 from tqdm import tqdm
 
@@ -55,26 +54,31 @@ def make_train_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: 
         env_kwargs: ``make_env`` keywords.
         transform: ``agent.make_transform()`` (cloned here, so one instance serves many envs).
     """
-    return make_serial_env(maze, [seed], env_kwargs, transform)
+    return make_train_envs(maze, [seed], env_kwargs, transform)
 
 
-def make_serial_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
-    """``len(seeds)`` training envs stepped in one process (``SerialEnv``; SPEC 9: cheaper than ParallelEnv here).
+def make_train_envs(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
+    """``len(seeds)`` training envs stepped in one process, with the agent's transforms.
 
-    The transforms wrap the ``SerialEnv`` once rather than each env: they then run
-    once per batched step (collection 419 -> 491 agent steps/s with 4 envs of
-    ``tiny`` and Nav A3C+D2 acting, in one process).
+    Several seeds give one :class:`~navrl.envs.batched.BatchedMazeEnv` (its worlds
+    seeded in turn from ``seeds[0]``, as ``SerialEnv.set_seed`` would), so TorchRL's
+    step machinery and the transforms run once per batched step. Training envs leave
+    out the ``truth`` sub-dict unless ``env_kwargs`` asks for it: neither the loss nor
+    the curve reads it.
     """
-    makers = [partial(navrl.make_env, maze, seed=s, **env_kwargs) for s in seeds]
-    base = makers[0]() if len(makers) == 1 else SerialEnv(len(makers), makers)
+    env_kwargs = {"truth": False, **env_kwargs}
+    if len(seeds) == 1:
+        base = navrl.make_env(maze, seed=seeds[0], **env_kwargs)
+    else:
+        base = navrl.make_env(maze, seed=seeds[0], num_envs=len(seeds), **env_kwargs)
     parts = transform.transforms if isinstance(transform, Compose) else [transform]
     return TransformedEnv(base, Compose(*[t.clone() for t in parts], RewardSum()))
 
 
 def make_worker_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
-    """:func:`make_serial_env` in a collector worker process (which first ignores SIGINT and binds its life to the trainer's)."""
+    """:func:`make_train_envs` in a collector worker process (which first ignores SIGINT and binds its life to the trainer's)."""
     prepare_worker_process()
-    return make_serial_env(maze, seeds, env_kwargs, transform)
+    return make_train_envs(maze, seeds, env_kwargs, transform)
 
 
 #: Settings a resumed run must share with the run it continues (the curve and the weights depend on them).
