@@ -1,14 +1,19 @@
-"""Learning benchmark (issue 4): does training rise clearly above a random policy?
+"""Learning benchmark: does training rise above a random policy, and which agent learns best?
 
-``python benchmarks/learning.py [--seeds 0,1] [--agents a,b] [--out DIR] [OVERRIDES...]``
+``python benchmarks/learning.py --maze M [--agents a,b] [--seeds 0,1] [--steps N] [OVERRIDES...]``
 trains each agent (default Nav A3C+D2, Nav A3C, FF A3C) and seed as ``navrl-train
-agent=A seed=S OVERRIDES...`` would (default ``maze=tiny trainer=batched``, the
-trainer's budget), measures a uniform-random policy's and the scripted
-controller's return on the same maze, and writes under ``--out`` (default ``benchmarks/results/
-learning``): one run directory per agent and seed (curve.csv, summary.json, ...),
-``learning.json`` (every run's AUC, final score and curve, and the random baseline)
-and ``learning.png`` (the curves against the random return). Budgets: at about 380
-agent steps/s here (84 x 84), 6 runs of the default 150k steps take about 40 minutes.
+maze=M agent=A seed=S trainer.total_steps=N OVERRIDES...`` would (default
+``trainer=batched`` and its budget), measures a uniform-random policy's and the
+scripted controller's return on the same maze, and writes under ``--out`` (default
+``benchmarks/results/learning/<maze>``): one run directory per agent and seed
+(curve.csv, summary.json, ...), ``learning.json`` (``maze``, ``steps``,
+``random_return``, ``scripted_return`` and ``runs``: every run's agent, seed, AUC,
+final score, wall time and curve) and ``learning.png`` (the curves against the random
+and scripted returns). A call that runs a subset merges its runs into the file
+(replacing runs of the same agent and seed), so a table can be built over several
+sittings; a run cut short resumes from its checkpoint when the call is repeated.
+Budgets: at about 1000 agent steps/s here (84 x 84), a run of 150k agent steps takes
+about 2.5 minutes.
 """
 
 from __future__ import annotations
@@ -61,12 +66,17 @@ def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] =
         overrides: tuple[str, ...] = ("maze=tiny", "trainer=batched")) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     probe = train_config(agents[0], seeds[0], list(overrides))
-    result: dict = {
-        "maze": probe.maze.name, "steps": probe.total_steps, "window": probe.curve_window,
-        "overrides": list(overrides),
-        "random_return": random_return(probe.maze.name, 40, **probe.maze.kwargs()),
-        "scripted_return": scripted_return(probe.maze.name, 10, **probe.maze.kwargs()), "runs": [],
-    }
+    path = out / "learning.json"
+    result: dict = json.loads(path.read_text()) if path.exists() else {}
+    if result and (result.get("maze"), result.get("steps")) != (probe.maze.name, probe.total_steps):
+        raise SystemExit(f"{path} holds runs of maze={result.get('maze')} with {result.get('steps')} steps; "
+                         f"use another --out for maze={probe.maze.name} with {probe.total_steps}")
+    if not result:
+        result = {
+            "maze": probe.maze.name, "steps": probe.total_steps, "window": probe.curve_window,
+            "random_return": random_return(probe.maze.name, 40, **probe.maze.kwargs()),
+            "scripted_return": scripted_return(probe.maze.name, 10, **probe.maze.kwargs()), "runs": [],
+        }
     for agent in agents:
         for seed in seeds:
             cfg = train_config(agent, seed, list(overrides))
@@ -74,9 +84,10 @@ def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] =
             summary = train(cfg, run_dir)
             with (run_dir / "curve.csv").open() as f:
                 curve = [(int(r["agent_steps"]), float(r["mean_return"])) for r in csv.DictReader(f)]
+            result["runs"] = [r for r in result["runs"] if (r["agent"], r["seed"]) != (agent, seed)]
             result["runs"].append({"agent": agent, "seed": seed, "auc": summary["auc"],
                                    "final_score": summary["final_score"], "wall_s": summary["wall_s"],
-                                   "curve": curve})
+                                   "overrides": list(overrides), "curve": curve})
             # after every run, so an interrupted benchmark keeps what it measured (rerunning resumes)
             (out / "learning.json").write_text(json.dumps(result, indent=2) + "\n")
             plot(result, out / "learning.png")
@@ -105,14 +116,19 @@ def plot(result: dict, path: Path) -> None:
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/learning"))
+    parser.add_argument("--maze", default="tiny")
+    parser.add_argument("--steps", type=int, default=None, help="agent steps per run (default: the trainer's)")
+    parser.add_argument("--out", type=Path, default=None, help="default benchmarks/results/learning/<maze>")
     parser.add_argument("--agents", default=",".join(AGENTS), help="comma-separated agent names")
     parser.add_argument("--seeds", default="0,1", help="comma-separated seeds")
-    parser.add_argument("overrides", nargs="*", default=["maze=tiny", "trainer=batched"],
+    parser.add_argument("overrides", nargs="*", default=["trainer=batched"],
                         help="navrl-train overrides, e.g. trainer.optimizer=adam loss.entropy_coeff=1e-2")
     args = parser.parse_args()
-    res = run(args.out, agents=tuple(args.agents.split(",")), seeds=tuple(int(x) for x in args.seeds.split(",")),
-              overrides=tuple(args.overrides))
+    overrides = [f"maze={args.maze}", *args.overrides]
+    if args.steps is not None:
+        overrides.append(f"trainer.total_steps={args.steps}")
+    res = run(args.out or Path("benchmarks/results/learning") / args.maze, agents=tuple(args.agents.split(",")),
+              seeds=tuple(int(x) for x in args.seeds.split(",")), overrides=tuple(overrides))
     print(json.dumps({k: v for k, v in res.items() if k != "runs"}, indent=2))
     for r in res["runs"]:
         print(r["agent"], r["seed"], "auc", r["auc"], "final", r["final_score"])

@@ -51,6 +51,7 @@ GOAL_MAZES = [
     ("random_goal_large", 900, 2),
     ("i_maze", 600, 3),
     ("static_large", 1200, 3),
+    ("hidden_goal", 450, 4),
 ]
 
 

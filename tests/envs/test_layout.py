@@ -10,7 +10,7 @@ import pytest
 from navrl.envs.layout import Layout, LayoutError, load_layout, parse_layout
 
 MAZES = Path(__file__).resolve().parents[2] / "assets" / "mazes"
-NAMES = ("static_small", "static_large", "i_maze", "seek_avoid", "stairway_to_melon", "tiny")
+NAMES = ("static_small", "static_large", "i_maze", "seek_avoid", "stairway_to_melon", "tiny", "hidden_goal")
 
 
 def maze(name: str) -> Layout:
@@ -26,6 +26,32 @@ def visible(layout: Layout, a: tuple[int, int], b: tuple[int, int], samples: int
         if walls[int(r), int(c)]:
             return False
     return True
+
+
+def _neighbours(layout: Layout, square: tuple[int, int]) -> list[tuple[int, int]]:
+    walls = layout.walls
+    r, c = square
+    return [(r + dr, c + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)) if not walls[r + dr, c + dc]]
+
+
+def _path_to_goal(layout: Layout, start: tuple[int, int]) -> list[tuple[int, int]]:
+    """The squares of the shortest path from ``start`` to the goal (breadth first), goal excluded."""
+    goal = layout.goals[0]
+    parent = {goal: goal}
+    frontier = [goal]
+    while frontier:
+        reached = []
+        for square in frontier:
+            for n in _neighbours(layout, square):
+                if n not in parent:
+                    parent[n] = square
+                    reached.append(n)
+        frontier = reached
+    path, square = [], start
+    while square != goal:
+        path.append(square)
+        square = parent[square]
+    return path
 
 
 # -- the shipped layouts ---------------------------------------------------------------
@@ -64,7 +90,12 @@ def test_static_mazes_are_dmlab_cell_mazes(name, shape, grid, steps):
     assert len(layout.goals) == 1
     assert layout.goals[0] in layout.goal_candidates
     n_cells = grid[0] * grid[1]
-    assert 6 <= len(layout.spawns)
+    # DeepMind Lab's nav_maze_static_01 has a spawn on 43 of its 50 cells.
+    cells = {(r, c) for r in range(1, shape[0], 2) for c in range(1, shape[1], 2)}
+    assert len(cells & set(layout.spawns)) >= 0.85 * n_cells
+    # Spawns near the goal: some start within three squares of it (a random agent's first goals).
+    goal_r, goal_c = layout.goals[0]
+    assert any(abs(r - goal_r) + abs(c - goal_c) <= 3 for r, c in layout.spawns)
     assert 8 <= len(layout.goal_candidates) - 1 <= n_cells // 3
     kinds = [kind for *_, kind in layout.fruit]
     assert kinds.count("apple") >= 5
@@ -83,7 +114,8 @@ def test_static_mazes_are_dmlab_cell_mazes(name, shape, grid, steps):
 def test_static_small_markers_at_known_squares():
     layout = maze("static_small")
     assert layout.goals == [(7, 17)]
-    assert layout.spawns == [(1, 3), (1, 16), (4, 4), (5, 9), (8, 12), (9, 2), (9, 18)]
+    assert len(layout.spawns) == 53 and (7, 15) in layout.spawns  # 48 cells and 5 corridor squares
+    assert layout.fruit[0] == (1, 6, "apple")
     assert layout.cues == [(2, 3, 1), (4, 15, 3), (6, 10, 2), (8, 18, 4)]
     assert len(layout.goal_candidates) == 11
     assert layout.regions[1, 1] == 1 and layout.regions[9, 19] == 5  # regions A and E
@@ -360,3 +392,21 @@ def test_layouts_compare_by_identity():
     a, b = parse_layout(SIMPLE), parse_layout(SIMPLE)
     assert a == a and a != b
     assert len({a, b}) == 2
+
+
+def test_hidden_goal_is_a_maze_where_memory_matters():
+    layout = maze("hidden_goal")
+    assert layout.shape == (7, 11) and layout.position_grid == (3, 5)
+    assert not layout.walls[1::2, 1::2].any()
+    goal = layout.goals[0]
+    spawns = layout.spawns
+    # A spawn on every cell but the goal's.
+    assert len(spawns) == 14 and goal not in spawns
+    hidden = [s for s in spawns if not visible(layout, s, goal)]
+    assert len(hidden) >= 2 / 3 * len(spawns)
+    junctions = {sq for sq in layout.floor if len(_neighbours(layout, sq)) >= 3}
+    through_two = [s for s in spawns if len(junctions.intersection(_path_to_goal(layout, s))) >= 2]
+    assert len(through_two) >= len(spawns) / 2
+    dead_ends = [sq for sq in layout.floor if len(_neighbours(layout, sq)) == 1 and sq != goal]
+    assert len(dead_ends) >= 2
+    assert [kind for *_, kind in layout.fruit] == ["apple"] * 3

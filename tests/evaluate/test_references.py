@@ -37,3 +37,24 @@ def test_an_unreadable_cache_is_measured_over(tmp_path) -> None:
     cache.write_text("{not json")
     refs = reference_scores("tiny", {**OPTIONS, "episode_steps": 80}, [1], cache=cache)
     assert refs["random"]["episodes"] == 1 and json.loads(cache.read_text())
+
+
+def test_an_edited_layout_is_measured_again(tmp_path, monkeypatch) -> None:
+    from navrl.envs.registry import layout_path
+
+    maze = tmp_path / "my_maze.txt"
+    text = layout_path("tiny").read_text()
+    maze.write_text(text)
+    cache = tmp_path / "references.json"
+    options = {**OPTIONS, "episode_steps": 80}
+    reference_scores(str(maze), options, [1], cache=cache)
+
+    def fail(*args, **kwargs):
+        raise AssertionError("measured again")
+
+    monkeypatch.setattr(references, "measure_reference", fail)
+    reference_scores(str(maze), options, [1], cache=cache)  # the same layout: from the cache
+    maze.write_text(text.replace("#####P#####\n#####P#####\n#####P#####\n#####P#####\n#PPPP",
+                                 "#####.#####\n#####P#####\n#####P#####\n#####P#####\n#PPPP", 1))
+    with pytest.raises(AssertionError, match="measured again"):
+        reference_scores(str(maze), options, [1], cache=cache)

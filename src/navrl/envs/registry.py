@@ -28,6 +28,7 @@ MAZES: dict[str, MazeEntry] = {
     "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0"),
     "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0"),
     "tiny": MazeEntry("tiny.txt", False, 1200, "navrl/Tiny-v0"),
+    "hidden_goal": MazeEntry("hidden_goal.txt", False, 1800, "navrl/HiddenGoal-v0"),
 }
 PROCEDURAL = "procedural"
 # Episode length of procedural mazes scales with their cell count: 72 env steps per

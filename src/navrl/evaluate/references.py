@@ -5,11 +5,13 @@ as the agent (:func:`navrl.evaluate.episodes.record_episode`,
 :func:`navrl.evaluate.latency.episodes_summary`). The controller's score stands in
 for the paper's human score (its "% Human"; the human scores were taken on
 DeepMind Lab's mazes, not ours). Results are cached in a JSON file, keyed by
-maze, env options, seeds and navrl version, since they cost env time only.
+maze, the layout's content, env options, seeds and navrl version, since they cost
+env time only (an edited layout file is measured again).
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import time
@@ -31,9 +33,12 @@ REFERENCES = ("random", "scripted")
 
 
 def reference_key(maze: str, env_kwargs: dict[str, Any], seeds: list[int]) -> str:
-    """The cache key of a reference measurement."""
-    return json.dumps({"maze": maze, "options": env_kwargs, "seeds": seeds, "navrl": navrl.__version__},
-                      sort_keys=True, default=str)
+    """The cache key of a reference measurement (the layout by the SHA-256 of its rows)."""
+    env = navrl.make_env(maze, **env_kwargs)  # compiles the model only: no GL context, no step
+    layout = hashlib.sha256("\n".join(env.layout.rows).encode()).hexdigest()[:16]
+    env.close()
+    return json.dumps({"maze": maze, "layout": layout, "options": env_kwargs, "seeds": seeds,
+                       "navrl": navrl.__version__}, sort_keys=True, default=str)
 
 
 def measure_reference(kind: str, maze: str, env_kwargs: dict[str, Any], seeds: list[int]) -> dict:
