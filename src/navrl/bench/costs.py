@@ -29,9 +29,9 @@ from torchrl.collectors import Collector
 import navrl
 from navrl.models import make_agent
 from navrl.objectives import CompositeLoss, make_loss
+from navrl.train.batched import make_optimizer
 from navrl.train.config import TrainConfig
-from navrl.train.optim import SharedRMSprop
-from navrl.train.run import make_train_envs, resolve_workers
+from navrl.train.run import make_train_env, resolve_workers
 
 
 def _median_seconds(fn, repeats: int) -> float:
@@ -66,7 +66,9 @@ def part_costs(cfg: TrainConfig, *, env_agent_steps_per_s: float, repeats: int =
     try:
         probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.maze.kwargs())  # specs only: never stepped
         agent = make_agent(cfg.agent.name, probe, **cfg.agent.options)
-        env = make_train_envs(cfg.maze.name, list(range(rows)), cfg.maze.kwargs(), agent.make_transform())
+        probe.close()
+        env = make_train_env(cfg.maze.name, 0, cfg.maze.kwargs(), agent.make_transform(),
+                             num_envs=rows if rows > 1 else None)
         collector = Collector(env, agent.actor, frames_per_batch=rows * T, total_frames=-1, split_trajs=False)
         batches = iter(collector)
         next(batches)
@@ -78,10 +80,7 @@ def part_costs(cfg: TrainConfig, *, env_agent_steps_per_s: float, repeats: int =
 
         loss = make_loss(agent, seed=cfg.seed, **cfg.loss)
         params = [p for p in agent.parameters() if p.requires_grad]
-        if cfg.optimizer == "adam":
-            optimizer = torch.optim.Adam(params, lr=cfg.lr, eps=cfg.rmsprop_eps)
-        else:
-            optimizer = SharedRMSprop(params, lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
+        optimizer = make_optimizer(cfg, params)
         scale = T if cfg.loss_scale == "chunk_sum" else 1
 
         def update() -> None:

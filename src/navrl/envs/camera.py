@@ -73,12 +73,13 @@ class FirstPersonCamera:
         self._camera.fixedcamid = model.camera(camera).id
         self._rect = mujoco.MjrRect(0, 0, width, height)
         self._shape = (height, width, 3)
+        self._readback = np.empty(self._shape, dtype=np.uint8)
         self._culler = (ViewCuller(model, self._camera.fixedcamid, width, height, occluders, probes)
                         if cull else None)
         self._option.geomgroup[CULLED_GROUP] = 0
 
-    def render(self, data: mujoco.MjData) -> np.ndarray:
-        """The camera's view of ``data``'s state, top row first."""
+    def render(self, data: mujoco.MjData, out: np.ndarray | None = None) -> np.ndarray:
+        """The camera's view of ``data``'s state, top row first, written into ``out`` when given."""
         self._context.make_current()
         try:
             if self._culler is not None:
@@ -89,9 +90,11 @@ class FirstPersonCamera:
             if self._culler is not None:
                 self._culler.restore()
         mujoco.mjr_render(self._rect, self._scene, self._mjr)
-        pixels = np.empty(self._shape, dtype=np.uint8)
-        mujoco.mjr_readPixels(pixels, None, self._rect, self._mjr)
-        return np.ascontiguousarray(pixels[::-1])  # OpenGL rows run bottom-up
+        mujoco.mjr_readPixels(self._readback, None, self._rect, self._mjr)
+        if out is None:
+            out = np.empty(self._shape, dtype=np.uint8)
+        np.copyto(out, self._readback[::-1])  # OpenGL rows run bottom-up
+        return out
 
     @property
     def probe_distances(self) -> np.ndarray | None:

@@ -328,7 +328,7 @@ class MazeEnv(EnvBase):
         vx, vy, wz = self.data.qvel
         position = np.array([x, y])
         loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
-        out.pixels[i] = self._render()
+        self._render(out.pixels[i])
         # The camera's culling rays measured each depth column's first wall too (the same pose).
         wall = self._camera.probe_distances
         depth = self.depth_at(x, y, yaw) if wall is None else self._depth_from_walls(wall)
@@ -367,11 +367,11 @@ class MazeEnv(EnvBase):
         depth = np.minimum(np.where(wall <= rays.over_top, wall, np.inf), rays.floor)
         return np.minimum(depth * (1.0 / self.config.depth_far), 1.0)
 
-    def _render(self) -> np.ndarray:
+    def _render(self, out: np.ndarray | None = None) -> np.ndarray:
         if self._camera is None:
             self._camera = FirstPersonCamera(self.model, self.config.width, self.config.height,
                                              occluders=self._walls, probes=-self._depth_rays.left)
-        return self._camera.render(self.data)
+        return self._camera.render(self.data, out)
 
     @property
     def goal_square(self) -> tuple[int, int] | None:

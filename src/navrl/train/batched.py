@@ -23,7 +23,7 @@ import contextlib
 import copy
 import logging
 import os
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -61,10 +61,7 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     agent, action_repeat = build_agent(cfg)
     learner = agent if device.type == "cpu" else copy.deepcopy(agent).to(device)
     loss = make_loss(learner, seed=cfg.seed, **cfg.loss)
-    if cfg.optimizer == "adam":
-        optimizer = torch.optim.Adam(learner.parameters(), lr=cfg.lr, eps=cfg.rmsprop_eps)
-    else:
-        optimizer = SharedRMSprop(learner.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
+    optimizer = make_optimizer(cfg, learner.parameters())
     run = Run(run_dir, cfg, learner, optimizer, action_repeat=action_repeat, trainer="batched")
     if run.done:
         return run.finish()
@@ -139,6 +136,13 @@ def _threads(n: int) -> Iterator[None]:
         torch.set_num_threads(before)
 
 
+def make_optimizer(cfg: TrainConfig, parameters: Iterable[torch.nn.Parameter]) -> torch.optim.Optimizer:
+    """``trainer.optimizer``: Adam, or A3C's RMSProp (:class:`SharedRMSprop`), with the trainer's values."""
+    if cfg.optimizer == "adam":
+        return torch.optim.Adam(parameters, lr=cfg.lr, eps=cfg.rmsprop_eps)
+    return SharedRMSprop(parameters, lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
+
+
 def _a_worker_died(collector: Any) -> bool:
     return any(p.exitcode not in (None, 0) for p in getattr(collector, "procs", ()))
 
@@ -178,9 +182,8 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
     workers, per_worker, T = resolve_workers(cfg.num_workers), cfg.envs_per_worker, cfg.chunk_len
     transform = agent.make_transform()
     env_fns = [
-        partial(make_worker_env, cfg.maze.name,
-                [env_seed(cfg.seed, stream, w * per_worker + i) for i in range(per_worker)],
-                cfg.maze.kwargs(), transform)
+        partial(make_worker_env, cfg.maze.name, env_seed(cfg.seed, stream, w * per_worker), cfg.maze.kwargs(),
+                transform, per_worker if per_worker > 1 else None)
         for w in range(workers)
     ]
     sync = cfg.collector == "sync"

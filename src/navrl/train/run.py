@@ -2,8 +2,8 @@
 
 :class:`Run` owns what a run leaves on disk — ``curve.csv``, ``summary.json``,
 ``checkpoints/last.pt``, the TorchRL logger's scalars — and the counters; it
-resumes from the last checkpoint when there is one. :func:`make_train_envs` builds
-the training envs of one process (the maze worlds, the agent's ``InitTracker`` and
+resumes from the last checkpoint when there is one. :func:`make_train_env` builds
+the training env of one process (the maze worlds, the agent's ``InitTracker`` and
 recurrent-state primers, and a ``RewardSum`` for episode returns); it is a
 module-level function so collectors can pickle it into their worker processes.
 """
@@ -45,40 +45,33 @@ logger = logging.getLogger(__name__)
 EPISODE_RETURN = "episode_reward"  # RewardSum's default out key
 
 
-def make_train_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
-    """One env for training: ``make_env`` + the agent's transform + ``RewardSum``.
+def make_train_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: Transform, *,
+                   num_envs: int | None = None) -> EnvBase:
+    """The training env of one process: ``make_env`` + the agent's transform + ``RewardSum``.
 
-    Args:
-        maze: registered name or layout path.
-        seed: the env's seed.
-        env_kwargs: ``make_env`` keywords.
-        transform: ``agent.make_transform()`` (cloned here, so one instance serves many envs).
-    """
-    return make_train_envs(maze, [seed], env_kwargs, transform)
-
-
-def make_train_envs(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
-    """``len(seeds)`` training envs stepped in one process, with the agent's transforms.
-
-    Several seeds give one :class:`~navrl.envs.batched.BatchedMazeEnv` (its worlds
-    seeded in turn from ``seeds[0]``, as ``SerialEnv.set_seed`` would), so TorchRL's
+    With ``num_envs`` it is one :class:`~navrl.envs.batched.BatchedMazeEnv` of that many
+    worlds (seeded in turn from ``seed``, as ``SerialEnv.set_seed`` would), so TorchRL's
     step machinery and the transforms run once per batched step. Training envs leave
     out the ``truth`` sub-dict unless ``env_kwargs`` asks for it: neither the loss nor
     the curve reads it.
+
+    Args:
+        maze: registered name or layout path.
+        seed: the env's (first world's) seed.
+        env_kwargs: ``make_env`` keywords.
+        transform: ``agent.make_transform()`` (cloned here, so one instance serves many envs).
+        num_envs: worlds stepped as one env; ``None`` for a single ``MazeEnv``.
     """
-    env_kwargs = {"truth": False, **env_kwargs}
-    if len(seeds) == 1:
-        base = navrl.make_env(maze, seed=seeds[0], **env_kwargs)
-    else:
-        base = navrl.make_env(maze, seed=seeds[0], num_envs=len(seeds), **env_kwargs)
+    base = navrl.make_env(maze, seed=seed, num_envs=num_envs, **{"truth": False, **env_kwargs})
     parts = transform.transforms if isinstance(transform, Compose) else [transform]
     return TransformedEnv(base, Compose(*[t.clone() for t in parts], RewardSum()))
 
 
-def make_worker_env(maze: str, seeds: list[int], env_kwargs: dict[str, Any], transform: Transform) -> EnvBase:
-    """:func:`make_train_envs` in a collector worker process (which first ignores SIGINT and binds its life to the trainer's)."""
+def make_worker_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform: Transform,
+                    num_envs: int | None = None) -> EnvBase:
+    """:func:`make_train_env` in a collector worker process (which first ignores SIGINT and binds its life to the trainer's)."""
     prepare_worker_process()
-    return make_train_envs(maze, seeds, env_kwargs, transform)
+    return make_train_env(maze, seed, env_kwargs, transform, num_envs=num_envs)
 
 
 #: Settings a resumed run must share with the run it continues (the curve and the weights depend on them).
