@@ -24,6 +24,7 @@ video: true
 references: true         # the uniform-random and scripted-controller references
 reference_episodes: null # null: as many as episodes
 references_cache: null   # null: <out>/references.json
+human: runs/human        # navrl-play recordings (file or folder): score as % of human; null: none
 tsne_points: 1500
 save_steps: false        # true: every step's record in <out>/steps.npz (large)
 

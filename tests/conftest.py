@@ -41,6 +41,7 @@ class FakeMazeEnv(EnvBase):
                 keys.VELOCITY: Unbounded(shape=(6,)),
                 keys.PREV_ACTION: Bounded(0.0, 1.0, shape=(8,)),
                 keys.PREV_REWARD: Unbounded(shape=(1,)),
+                keys.DEPTH_IMAGE: Bounded(0.0, 1.0, shape=(self.height, self.width, 1)),  # as with depth_image=True
                 keys.TARGETS: Composite(
                     depth=Bounded(0.0, 1.0, shape=(4, 16)),
                     depth_class=Categorical(8, shape=(4, 16), dtype=torch.int64),
@@ -76,6 +77,7 @@ class FakeMazeEnv(EnvBase):
             keys.VELOCITY: torch.randn(6, generator=g),
             keys.PREV_ACTION: prev_action,
             keys.PREV_REWARD: prev_reward,
+            keys.DEPTH_IMAGE: torch.rand(self.height, self.width, 1, generator=g),
             keys.TARGETS: {
                 "depth": torch.rand(4, 16, generator=g),
                 "depth_class": torch.randint(0, 8, (4, 16), generator=g),

@@ -3,3 +3,4 @@ name: nav_a3c_rd2
 options:
   lstm1_size: 64
   reward_clip: false  # true: the paper's '*' version
+  reward_scale: null  # 0.3 or 0.5: the paper's earlier experiments (scaled, then clipped if reward_clip)

@@ -16,6 +16,7 @@ trainer:
   num_workers: null      # null = CPU count (paper: 16)
   envs_per_worker: 1     # unused by a3c: one env per worker
   collector: sync        # unused by a3c
+  aux_update: joint      # a3c: joint only
   checkpoint_every: 25000
   log_every: 10
   device: cpu            # Hogwild workers share CPU memory: cpu only

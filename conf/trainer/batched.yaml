@@ -17,6 +17,7 @@ trainer:
   num_workers: 2         # collector processes; null = CPU count
   envs_per_worker: 8     # rows = num_workers x envs_per_worker; one batched env (and policy call) per worker
   collector: sync        # sync (on-policy) or async
+  aux_update: joint      # joint: one step on RL + auxiliary losses; separate: a step each, own optimisers
   checkpoint_every: 25000
   log_every: 10
   device: cpu            # the learner: cpu, cuda, cuda:N or auto (CUDA when present); workers act on the CPU

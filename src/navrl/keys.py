@@ -3,7 +3,8 @@
 Observations the agent may see sit at the root of a step's TensorDict. Training
 targets for the auxiliary losses live under ``TARGETS`` and ground truth used only
 for labels, metrics and analysis under ``TRUTH``; neither enters a policy's
-``in_keys`` (the RGBD agent, which takes depth as an input, is the one exception).
+``in_keys``. The RGBD agent's depth input is an observation of its own,
+``DEPTH_IMAGE``, which an env renders only when asked (``MazeConfig.depth_image``).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ PIXELS = "pixels"  # uint8 (H, W, 3), channels last, first-person RGB
 VELOCITY = "velocity"  # float32 (6,), agent frame: forward, left, up, roll, pitch, yaw rates
 PREV_ACTION = "prev_action"  # float32 (8,), one-hot a_{t-1}; zeros after a reset
 PREV_REWARD = "prev_reward"  # float32 (1,), r_{t-1}; zero after a reset
+DEPTH_IMAGE = "depth_image"  # float32 (H, W, 1) in [0, 1], planar depth / far range (only with depth_image)
 
 # Action and TorchRL's standard step keys.
 ACTION = "action"  # int64 (), index into navrl.envs.actions.ACTIONS

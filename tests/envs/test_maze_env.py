@@ -75,6 +75,27 @@ def test_observation_keys_and_dtypes():
     assert nxt[keys.PREV_ACTION].argmax().item() == 3 and nxt[keys.PREV_ACTION].sum() == 1
 
 
+def test_depth_image_only_when_asked_and_planar_like_the_targets():
+    assert keys.DEPTH_IMAGE not in navrl.make_env("tiny", seed=0, **SMALL).reset().keys()
+    text = "#######\n#P....#\n#.###G#\n#######\n"  # the end wall 4.5 squares ahead; no prop in view
+    env = MazeEnv(parse_layout(text), MazeConfig(width=32, height=32, depth_image=True), seed=0)
+    env.reset()
+    face_east(env)
+    td = step(env, LOOK_LEFT)  # any action: look_left then face east again for an exact pose
+    face_east(env)
+    env._sense(out := env._arrays(1), 0, prev_action=None, reward=0.0, goal=False, respawned=False, fruit=False,
+               reset_loops=False, truncated=False)
+    image = out.depth_image[0, ..., 0]
+    assert td[keys.DEPTH_IMAGE].shape == (32, 32, 1) and td[keys.DEPTH_IMAGE].dtype == torch.float32
+    far = env.config.depth_far
+    assert image[14:18, 14:18] == pytest.approx(np.full((4, 4), 4.5 / far), abs=2e-3)  # the end wall
+    assert image[-1, 16] < image[16, 16]  # the floor below is nearer
+    # The targets' rays sample the same depth: their centre columns on the end wall.
+    assert out.depth[0, 1:3, 7:9] == pytest.approx(image[14:18, 14:18].mean(), abs=2e-3)
+    check_env_specs(env)
+    check_env_specs(navrl.make_env("tiny", num_envs=2, seed=0, depth_image=True, **SMALL))
+
+
 def test_same_seed_same_rollout_other_seed_differs():
     def rollout(seed):
         env = navrl.make_env("static_small", seed=seed, **SMALL)
@@ -150,6 +171,34 @@ def test_static_goal_fixed_random_goal_redrawn():
     assert len(random_goals) >= 3
     cands = {random.layout.cell_index(r, c) for r, c in random.layout.goal_candidates}
     assert random_goals <= cands
+
+
+def test_i_maze_goal_in_an_alcove_apples_on_the_corridor():
+    env = navrl.make_env("i_maze", seed=0, **SMALL)
+    layout = env.layout
+    alcoves = set(layout.goal_candidates)
+    assert len(alcoves) == 4
+    corridor_row = {(r, c) for r, c, kind in layout.fruit}
+    assert all(r == 7 for r, _ in corridor_row) and len(corridor_row) == 8
+    goals = set()
+    for _ in range(40):
+        env.reset()
+        goals.add(env.goal_square)
+        squares = {layout.to_square(x, y) for x, y, _, alive in env.fruit_state() if alive}
+        assert squares == corridor_row  # every apple where the layout puts it, none in an alcove
+    assert goals == alcoves  # each alcove hides the goal in some episodes, one per episode
+
+
+def test_random_goal_mazes_still_redraw_their_fruit():
+    env = navrl.make_env("random_goal_small", seed=0, **SMALL)
+    layout = env.layout
+    placements = set()
+    for _ in range(10):
+        env.reset()
+        squares = frozenset(layout.to_square(x, y) for x, y, *_ in env.fruit_state())
+        assert env.goal_square not in squares and len(squares) == len(layout.fruit)
+        placements.add(squares)
+    assert len(placements) == 10 and frozenset((r, c) for r, c, _ in layout.fruit) not in placements
 
 
 def test_velocity_in_agent_frame():

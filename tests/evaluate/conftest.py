@@ -128,7 +128,7 @@ def write_trained_run(run: Path, agent_name: str = "nav_a3c_d1d2l", updates: int
     cfg = TrainConfig.from_dict({"maze": TINY_MAZE, "agent": {"name": agent_name, "options": {}},
                                  "total_steps": 40 * updates, "chunk_len": 20, "progress": False, "logger": ""})
     torch.manual_seed(0)
-    env = navrl.make_env("tiny", seed=0, **cfg.maze.kwargs())
+    env = navrl.make_env("tiny", seed=0, **cfg.env_kwargs())
     agent = navrl.make_agent(agent_name, env)
     env = TransformedEnv(env, agent.make_transform())
     loss = make_loss(agent)
@@ -145,6 +145,12 @@ def write_trained_run(run: Path, agent_name: str = "nav_a3c_d1d2l", updates: int
     save_checkpoint(checkpoint_path(run), agent=agent, optimizer=optimizer,
                     counters={"agent_steps": 40 * updates, "updates": updates}, curve={})
     return run
+
+
+@pytest.fixture
+def make_trained_run() -> Callable[..., Path]:
+    """:func:`write_trained_run` itself, for a test that needs another agent's run."""
+    return write_trained_run
 
 
 @pytest.fixture(scope="session")

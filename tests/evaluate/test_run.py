@@ -91,6 +91,29 @@ def test_greedy_policy_is_recorded(tmp_path, run) -> None:
     assert r["policy"] == "greedy" and r["score_pct_scripted"] is None and r["references"] is None
 
 
+def test_the_rgbd_agent_is_evaluated_on_the_depth_image(tmp_path, make_trained_run) -> None:
+    run = make_trained_run(tmp_path / "rgbd", agent_name="nav_a3c_rgbd", updates=1)
+    r = evaluate(EvalConfig(run_dir=str(run), episodes=2, out=str(tmp_path / "e"), figures=False, video=False,
+                            references=False))
+    assert r["agent"] == "nav_a3c_rgbd" and r["episodes"] == 2
+
+
+def test_recorded_human_episodes_give_the_score_as_percent_of_human(tmp_path, run) -> None:
+    from navrl.play.record import HumanEpisode, write_session
+
+    episodes = [HumanEpisode(seed=i, complete=c, actions=[4], rewards=[s], trajectory=[[0, 0, 0]] * 2,
+                             goal_times_s=[], env_steps=4, map_shown=False, started="2026-12-16T00:00:00")
+                for i, (s, c) in enumerate([(100.0, True), (50.0, True), (900.0, False)])]
+    write_session(tmp_path / "human" / "me.json", "tiny", {}, episodes)
+    r = evaluate(EvalConfig(run_dir=str(run), episodes=2, out=str(tmp_path / "e"), figures=False, video=False,
+                            references=False, human=str(tmp_path / "human")))
+    assert r["score_human"] == 75.0 and r["human_episodes"] == 2
+    assert r["score_pct_human"] == pytest.approx(100.0 * r["score"] / 75.0)
+    none = evaluate(EvalConfig(run_dir=str(run), episodes=2, out=str(tmp_path / "f"), figures=False, video=False,
+                               references=False, human=str(tmp_path / "nobody")))
+    assert none["score_human"] is None and none["score_pct_human"] is None
+
+
 @pytest.mark.parametrize("values, match", [
     ({"episodes": 0}, "episodes must be a positive integer"),
     ({"episodes": -5}, "episodes must be a positive integer"),

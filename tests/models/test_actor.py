@@ -9,6 +9,7 @@ from torchrl.envs import TransformedEnv
 
 import navrl
 from navrl import keys
+from navrl.models.agents import agent_config
 
 SMALL = {"width": 32, "height": 32}
 
@@ -19,7 +20,8 @@ def test_same_rollout_as_the_policy(name):
     rollouts = []
     agent = None
     for which in ("policy", "actor"):
-        env = navrl.make_env("tiny", num_envs=2, seed=0, episode_steps=160, **SMALL)
+        env = navrl.make_env("tiny", num_envs=2, seed=0, episode_steps=160, **SMALL,
+                             **agent_config(name).env_options)
         agent = agent or navrl.make_agent(name, env)
         tenv = TransformedEnv(env, agent.make_transform())
         torch.manual_seed(0)

@@ -16,7 +16,7 @@ from navrl.objectives import CompositeLoss, make_loss
 @pytest.mark.parametrize("name", sorted(AGENTS))
 def test_agent_trains_on_the_maze_env(name):
     torch.manual_seed(0)
-    base = navrl.make_env("tiny", seed=0, width=32, height=32, episode_steps=48)
+    base = navrl.make_env("tiny", seed=0, width=32, height=32, episode_steps=48, **AGENTS[name].env_options)
     agent = navrl.make_agent(name, base)
     env = TransformedEnv(base, agent.make_transform())
     check_env_specs(env, seed=0)
@@ -33,3 +33,10 @@ def test_agent_trains_on_the_maze_env(name):
     missing = [n for n, p in agent.named_parameters()
                if (p.grad is None or not p.grad.abs().sum() > 0) and n not in missing_ok]
     assert not missing
+
+
+def test_the_rgbd_agent_asks_for_the_depth_image():
+    with pytest.raises(ValueError, match="nav_a3c_rgbd takes the depth image as an input: make its env with "
+                                         "depth_image=True"):
+        navrl.make_agent("nav_a3c_rgbd", navrl.make_env("tiny", width=32, height=32))
+    assert AGENTS["nav_a3c_rgbd"].env_options == {"depth_image": True} and AGENTS["nav_a3c"].env_options == {}

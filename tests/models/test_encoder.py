@@ -3,6 +3,7 @@ from __future__ import annotations
 import pytest
 import torch
 
+from navrl import keys
 from navrl.models.encoder import ConvEncoder, conv_output_size, make_encoder
 
 
@@ -32,12 +33,14 @@ def test_rgbd_encoder_reads_depth_as_a_fourth_channel():
     enc = ConvEncoder(32, 32, depth_channel=True)
     assert enc.conv[0].in_channels == 4
     pixels = torch.randint(0, 256, (3, 32, 32, 3), dtype=torch.uint8)
-    near, far = torch.zeros(3, 4, 16), torch.ones(3, 4, 16)
+    near, far = torch.zeros(3, 32, 32, 1), torch.ones(3, 32, 32, 1)
     assert not torch.allclose(enc(pixels, near), enc(pixels, far))
     with pytest.raises(ValueError, match="depth"):
         enc(pixels)
+    with pytest.raises(ValueError, match=r"the depth image must be \(H, W, 1\) at the image's size \(32, 32\)"):
+        enc(pixels, torch.zeros(3, 4, 16))  # the 4 x 16 target is not the input
     module = make_encoder(32, 32, depth_channel=True)
-    assert len(module.in_keys) == 2
+    assert module.in_keys == [keys.PIXELS, keys.DEPTH_IMAGE]
 
 
 def test_too_small_images_are_refused():

@@ -27,6 +27,10 @@ RETURNS_RESET = [2.62, 1.8, 2.0, 2.52, 2.8]
 RETURNS_TRUNCATED_BOOTSTRAP = [6.265, 5.85, 6.5, 2.52, 2.8]
 # Rewards clipped to [-1, 1]: G_2 = 1 + .9 * 2.52 = 3.268, ...
 RETURNS_CLIPPED = [3.64708, 2.9412, 3.268, 2.52, 2.8]
+# Rewards scaled by 0.5 (the paper's earlier experiments): G_4 = .5 + .9 * 2 = 2.3, G_3 = 2.07, ...
+RETURNS_SCALED = [2.81903, 2.5767, 2.863, 2.07, 2.3]
+# Scaled by 0.6, then clipped: [.6, 0, 1 (not 1.2), 0, .6]; G_4 = 2.4, G_3 = 2.16, G_2 = 2.944, ...
+RETURNS_SCALED_CLIPPED = [2.98464, 2.6496, 2.944, 2.16, 2.4]
 # Episode ends at the last step: no bootstrap. G_4 = 1, G_3 = .9, G_2 = 2.81, ...
 RETURNS_END = [3.2761, 2.529, 2.81, 0.9, 1.0]
 
@@ -74,9 +78,12 @@ def _targets(loss: A3CLoss, td: TensorDict) -> list[float]:
         (dict(done_at=2), dict(truncation="bootstrap"), RETURNS_TRUNCATED_BOOTSTRAP),
         (dict(done_at=2, terminated=True), dict(truncation="bootstrap"), RETURNS_RESET),
         (dict(), dict(reward_clip=1.0), RETURNS_CLIPPED),
+        (dict(), dict(reward_scale=0.5), RETURNS_SCALED),
+        (dict(), dict(reward_scale=0.6, reward_clip=1.0), RETURNS_SCALED_CLIPPED),
         (dict(done_at=4), dict(), RETURNS_END),
     ],
-    ids=["no-reset", "reset-cut", "reset-bootstrap", "terminated", "clipped", "end-at-chunk-end"],
+    ids=["no-reset", "reset-cut", "reset-bootstrap", "terminated", "clipped", "scaled", "scaled-then-clipped",
+         "end-at-chunk-end"],
 )
 def test_n_step_returns_by_hand(chunk, kwargs, expected):
     assert _targets(_loss(**kwargs), _chunk(**chunk)) == pytest.approx(expected, abs=1e-5)

@@ -147,3 +147,12 @@ def test_the_loss_runs_the_core_over_the_chunk_from_its_first_state(name, make_f
         perturbed[k][:, 1:] += 1.0
     loss = make_loss(agent)
     torch.testing.assert_close(loss(perturbed)["loss_objective"], loss(data)["loss_objective"])
+
+
+@pytest.mark.parametrize("name, clip, scale", [("nav_a3c", None, None), ("nav_a3c*", 1.0, None),
+                                              ("nav_a3c", None, 0.3)])
+def test_reward_clip_and_scale_reach_the_a3c_term(name, clip, scale, make_fake_env):
+    agent = make_agent(name, make_fake_env(), **({"reward_scale": scale} if scale else {}))
+    a3c = next(m for m in make_loss(agent).modules() if isinstance(m, A3CLoss))
+    assert (None if a3c.reward_clip is None else float(a3c.reward_clip)) == clip
+    assert (None if a3c.reward_scale is None else float(a3c.reward_scale)) == pytest.approx(scale)

@@ -81,3 +81,33 @@ def test_cli_errors_name_the_problem(tmp_path, capsys) -> None:
     with pytest.raises(SystemExit):
         main([str(tmp_path), "--top", "0"])
     assert "--top must be at least 1" in capsys.readouterr().err
+
+
+def _recording(path, maze: str, scores: list[float], complete: list[bool]) -> None:
+    from navrl.play.record import HumanEpisode, write_session
+
+    episodes = [HumanEpisode(seed=i, complete=c, actions=[4], rewards=[s], trajectory=[[0, 0, 0], [0, 0, 0]],
+                             goal_times_s=[], env_steps=4, map_shown=False, started="2026-12-16T00:00:00")
+                for i, (s, c) in enumerate(zip(scores, complete))]
+    write_session(path, maze, {}, episodes)
+
+
+def test_human_references_from_recordings_beside_typed_scores(tmp_path, make_run, capsys) -> None:
+    _tree(tmp_path / "runs", make_run)
+    _recording(tmp_path / "human" / "tiny" / "a.json", "tiny", [6.0, 10.0, 99.0], [True, True, False])
+    _recording(tmp_path / "human" / "big.json", "static_small", [4.0], [True])
+    out = tmp_path / "out"
+    # A folder of recordings gives every maze in it (only complete episodes count: tiny 8, static_small 4).
+    main([str(tmp_path / "runs"), "--out", str(out), "--formats", "svg", "--human-dir", str(tmp_path / "human")])
+    table1 = {(r["maze"], r["agent"]): r for r in _csv(out / "table1.csv")}
+    assert float(table1[("tiny", "nav_a3c_d2")]["pct_human"]) == pytest.approx(50.0)
+    assert float(table1[("static_small", "nav_a3c_d2")]["pct_human"]) == pytest.approx(25.0)
+    # --human wins over the folder: a typed number, or recordings of that maze.
+    main([str(tmp_path / "runs"), "--out", str(out), "--formats", "svg", "--human-dir", str(tmp_path / "human"),
+          "--human", "tiny=16", "--human", f"static_small={tmp_path / 'human' / 'big.json'}"])
+    table1 = {(r["maze"], r["agent"]): r for r in _csv(out / "table1.csv")}
+    assert float(table1[("tiny", "nav_a3c_d2")]["pct_human"]) == pytest.approx(25.0)
+    assert float(table1[("static_small", "nav_a3c_d2")]["pct_human"]) == pytest.approx(25.0)
+    with pytest.raises(SystemExit):
+        main([str(tmp_path / "runs"), "--out", str(out), "--human", f"static_small={tmp_path / 'human' / 'tiny'}"])
+    assert "no complete navrl-play episode on static_small" in capsys.readouterr().err

@@ -44,7 +44,7 @@ def test_every_maze_agent_pair_composes(hydra_conf, maze: str) -> None:
         cfg = _train_config([f"maze={maze}", f"agent={agent}", "trainer=a3c"])
         assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == (maze, agent, "a3c")
         assert cfg.maze.kwargs()["width"] == 84 and "episode_steps" not in cfg.maze.kwargs()
-        assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False}
+        assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False, "reward_scale": None}
 
 
 def test_defaults_and_overrides(hydra_conf) -> None:

@@ -94,3 +94,32 @@ def test_checkpoint_round_trip_and_errors(tmp_path) -> None:
         load_checkpoint(bad)
     with pytest.raises(FileNotFoundError):
         load_checkpoint(tmp_path / "missing.pt")
+
+
+def test_start_writes_the_header_once(tmp_path) -> None:
+    curve = LearningCurve(tmp_path / "curve.csv", window=100)
+    curve.start()
+    assert (tmp_path / "curve.csv").read_text() == "agent_steps,env_steps,episodes,mean_return\n"
+    curve.add_episode(50, 2.0)
+    curve.advance(100)
+    curve.start()  # a second start (a resume) keeps the rows
+    assert [r["mean_return"] for r in csv.DictReader((tmp_path / "curve.csv").open())] == ["2"]
+    assert "note" not in write_summary(tmp_path / "s.json", curve, agent_steps=100, wall_s=1.0)
+
+
+def test_a_checkpoint_from_before_a_new_agent_option_still_loads(tmp_path) -> None:
+    from navrl.models.agents import agent_config
+
+    agent = _Agent("nav_a3c")
+    agent.config = agent_config("nav_a3c")
+    opt = SharedRMSprop(agent.parameters(), lr=1e-3)
+    path = save_checkpoint(tmp_path / "last.pt", agent=agent, optimizer=opt, counters={"agent_steps": 1},
+                           curve=LearningCurve(window=5).state_dict())
+    payload = torch.load(path, weights_only=True)
+    del payload["agent_config"]["reward_scale"]  # as written before the field existed
+    torch.save(payload, path)
+    assert load_checkpoint(path, agent=agent)["counters"]["agent_steps"] == 1
+    payload["agent_config"]["lstm1_size"] = 128  # a real difference still fails
+    torch.save(payload, path)
+    with pytest.raises(CheckpointError, match="written for agent 'nav_a3c'"):
+        load_checkpoint(path, agent=agent)

@@ -20,7 +20,7 @@ MAZE = {"name": "tiny", "options": {"width": 32, "height": 32, "episode_steps": 
 def _config(trainer: str, total_steps: int, **kw) -> TrainConfig:
     return TrainConfig(trainer=trainer, maze=MAZE, agent={"name": "nav_a3c_d2"}, total_steps=total_steps,
                        chunk_len=20, lr=1e-3, rmsprop_eps=1e-5, num_workers=kw.pop("num_workers", 2),
-                       envs_per_worker=2, curve_window=100, checkpoint_every=10_000, log_every=2,
+                       envs_per_worker=2, curve_window=100, checkpoint_every=10_000, log_every=kw.pop("log_every", 2),
                        progress=False, **kw)
 
 
@@ -118,3 +118,36 @@ def test_tensorboard_logger_writes_events(tmp_path) -> None:
     cfg = _config("batched", 80, logger="tensorboard")
     train(cfg, tmp_path)
     assert list((tmp_path / "logs").rglob("events.out.tfevents.*"))
+
+
+def test_a_resume_with_a_larger_budget_restarts_the_linear_schedule_on_it(tmp_path) -> None:
+    # 2 workers x 2 envs x chunks of 20: 80 agent steps per update. The lr of an update
+    # that starts at agent step s is lr * (1 - s / total_steps), with the total of the
+    # call running it: after the resume, the new one (docs/training.md, "Resume").
+    train(_config("batched", 160, anneal_lr=True, log_every=1), tmp_path)
+    train(_config("batched", 320, anneal_lr=True, log_every=1), tmp_path)
+    rows = [r for r in csv.reader((tmp_path / "logs" / "train" / "scalars" / "lr.csv").open()) if r]
+    logged = {int(float(step)): float(lr) for step, lr in rows}
+    assert sorted(logged) == [80, 160, 240, 320]
+    expected = {80: 1e-3, 160: 1e-3 * (1 - 80 / 160), 240: 1e-3 * (1 - 160 / 320), 320: 1e-3 * (1 - 240 / 320)}
+    assert logged == pytest.approx(expected)
+
+
+def test_separate_auxiliary_updates_keep_two_optimisers_and_resume(tmp_path) -> None:
+    from navrl.train.optim import SplitOptimizer  # noqa: F401 (the checkpoint holds its two states)
+
+    summary = train(_config("batched", 160, optimizer="adam", aux_update="separate"), tmp_path)
+    assert summary["updates"] == 2
+    saved = load_checkpoint(checkpoint_path(tmp_path))
+    agent = build_agent(_config("batched", 1))[0]
+    names = [n for n, p in agent.named_parameters()]
+    rl_state, aux_state = saved["optimizer"]["rl"]["state"], saved["optimizer"]["aux"]["state"]
+    # The RL step never reaches the depth head; the depth step never the policy or value heads.
+    assert not any(names[i].startswith("heads.depth_d2") for i in rl_state)
+    assert not any(names[i].startswith(("policy_head", "value_head")) for i in aux_state)
+    assert any(names[i].startswith("heads.depth_d2") for i in aux_state)
+    assert any(names[i].startswith("encoder") for i in aux_state) and any(names[i].startswith("encoder") for i in rl_state)
+    resumed = train(_config("batched", 240, optimizer="adam", aux_update="separate"), tmp_path)
+    assert resumed["updates"] == 3
+    with pytest.raises(Exception, match="aux_update"):
+        train(_config("batched", 320, optimizer="adam"), tmp_path)  # another update rule: not the same run

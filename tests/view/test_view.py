@@ -10,7 +10,7 @@ import navrl
 from navrl.cli.view import main
 from navrl.envs.registry import maze_names
 from navrl.view.maps import MAP_DPI, map_figsize, map_raster, square_colours, wall_rgb
-from navrl.view.tour import STRIP_DPI, run_tour, strip_figsize, strip_indices, video_frame_size
+from navrl.view.tour import STRIP_DPI, STRIP_PANEL_IN, run_tour, strip_figsize, strip_indices, video_frame_size
 
 STEPS = 12
 
@@ -38,7 +38,7 @@ def test_map_and_strip_sizes(written):
     assert _png_size(written / "map.png") == (round(h_in * MAP_DPI), round(w_in * MAP_DPI))
     n = len(strip_indices(STEPS + 1, 8))
     assert n == 8
-    w_in, h_in = strip_figsize(n, 1.0)
+    w_in, h_in = strip_figsize(n, 0.5, panel_in=2 * STRIP_PANEL_IN)  # each frame beside its depth image
     assert _png_size(written / "strip.png") == (round(h_in * STRIP_DPI), round(w_in * STRIP_DPI))
 
 

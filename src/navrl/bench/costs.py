@@ -64,10 +64,10 @@ def part_costs(cfg: TrainConfig, *, env_agent_steps_per_s: float, repeats: int =
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
-        probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.maze.kwargs())  # specs only: never stepped
+        probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.env_kwargs())  # specs only: never stepped
         agent = make_agent(cfg.agent.name, probe, **cfg.agent.options)
         probe.close()
-        env = make_train_env(cfg.maze.name, 0, cfg.maze.kwargs(), agent.make_transform(),
+        env = make_train_env(cfg.maze.name, 0, cfg.env_kwargs(), agent.make_transform(),
                              num_envs=rows if rows > 1 else None)
         collector = Collector(env, agent.actor, frames_per_batch=rows * T, total_frames=-1, split_trajs=False)
         batches = iter(collector)

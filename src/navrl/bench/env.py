@@ -4,7 +4,9 @@ One agent step is what training pays for: 4 physics-and-reward env steps, one 84
 RGB render (with the culling rays, which also give the depth targets), every label,
 and TorchRL's ``step_and_maybe_reset``.
 Actions are uniform-random. Rates are medians over repeats; the two-process figure
-runs two envs in two processes at the same time and sums their rates.
+runs two envs in two processes at the same time and sums their rates. ``depth_image``
+times the same steps with the RGBD agent's depth image rendered as well, taking turns
+with the plain env.
 """
 
 from __future__ import annotations
@@ -22,17 +24,17 @@ import navrl
 from navrl import keys
 
 
-def _make(maze: str, seed: int, width: int, height: int):
-    env = navrl.make_env(maze, seed=seed, width=width, height=height)
+def _make(maze: str, seed: int, width: int, height: int, depth_image: bool = False):
+    env = navrl.make_env(maze, seed=seed, width=width, height=height, depth_image=depth_image)
     td = env.reset()
     actions = torch.randint(0, 8, (100_000,), generator=torch.Generator().manual_seed(seed))
     return env, td, actions
 
 
 def steps_per_second(maze: str, steps: int, *, seed: int = 0, width: int = 84, height: int = 84,
-                     warmup: int = 100) -> float:
+                     warmup: int = 100, depth_image: bool = False) -> float:
     """Agent steps per second of ``step_and_maybe_reset`` with random actions."""
-    env, td, actions = _make(maze, seed, width, height)
+    env, td, actions = _make(maze, seed, width, height, depth_image)
     for i in range(warmup):
         td.set(keys.ACTION, actions[i])
         _, td = env.step_and_maybe_reset(td)
@@ -123,6 +125,13 @@ def parallel_steps_per_second(maze: str, steps: int, processes: int, *, width: i
     return sum(rates)
 
 
+def _depth_image_cost(plain: list[float], with_depth: list[float]) -> dict:
+    """Rates with and without the depth image (runs taking turns) and the extra ms per agent step."""
+    a, b = statistics.median(plain), statistics.median(with_depth)
+    return {"agent_steps_per_s": round(b, 1), "runs": [round(r, 1) for r in with_depth],
+            "ratio_to_plain": round(b / a, 3), "extra_ms_per_agent_step": round(1e3 / b - 1e3 / a, 4)}
+
+
 def run(mazes: tuple[str, ...] = ("static_small", "static_large"), *, steps: int = 2000, repeats: int = 5,
         width: int = 84, height: int = 84) -> dict:
     """The env benchmark: per-maze single-process median, two-process scaling, breakdown.
@@ -132,9 +141,12 @@ def run(mazes: tuple[str, ...] = ("static_small", "static_large"), *, steps: int
     """
     single: dict[str, list[float]] = {maze: [] for maze in mazes}
     double: dict[str, list[float]] = {maze: [] for maze in mazes}
+    with_depth: dict[str, list[float]] = {maze: [] for maze in mazes}
     for r in range(repeats):
         for maze in mazes:
             single[maze].append(steps_per_second(maze, steps, seed=r, width=width, height=height))
+            with_depth[maze].append(steps_per_second(maze, steps, seed=r, width=width, height=height,
+                                                     depth_image=True))
     for _ in range(max(1, math.ceil(repeats / 2))):
         for maze in mazes:
             double[maze].append(parallel_steps_per_second(maze, steps, 2, width=width, height=height))
@@ -147,5 +159,6 @@ def run(mazes: tuple[str, ...] = ("static_small", "static_large"), *, steps: int
             "two_process_runs": [round(r, 1) for r in double[maze]],
             "two_process_scaling": round(statistics.median(double[maze]) / statistics.median(single[maze]), 3),
             "ms_per_agent_step": breakdown(maze, min(steps, 1000), width=width, height=height),
+            "depth_image": _depth_image_cost(single[maze], with_depth[maze]),
         }
     return result

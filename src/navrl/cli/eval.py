@@ -26,7 +26,10 @@ def summary_line(result: dict) -> str:
 
     pct = result.get("score_pct_scripted")
     return (f"score {fmt(result['score'])} ({fmt(pct, '.0f')}% of scripted {fmt(result.get('score_scripted'))}, "
-            f"random {fmt(result.get('score_random'))}), goals {result['goals']}/{result['episodes']}, "
+            f"random {fmt(result.get('score_random'))}"
+            + (f"; {fmt(result.get('score_pct_human'), '.0f')}% of human {fmt(result.get('score_human'))}"
+               if result.get("score_human") is not None else "")
+            + f"), goals {result['goals']}/{result['episodes']}, "
             f"latency 1:>1 {fmt(result['latency_first_s'])} s : {fmt(result['latency_later_s'])} s, "
             f"position acc {fmt(result['position_accuracy'])} (chance {fmt(result['position_chance'])}), "
             f"loop-closure F1 {fmt(result['loop_closure_f1'])}, depth acc {fmt(result['depth_accuracy'])}")

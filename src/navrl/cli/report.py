@@ -16,14 +16,16 @@ from pathlib import Path
 log = logging.getLogger("navrl.report")
 
 
-def _human(text: str) -> tuple[str, float]:
-    maze, sep, score = text.partition("=")
+def _human(text: str) -> tuple[str, float | Path]:
+    """``MAZE=SCORE`` (a number typed in) or ``MAZE=PATH`` (navrl-play recordings)."""
+    maze, sep, value = text.partition("=")
+    if not sep or not maze or not value:
+        raise argparse.ArgumentTypeError(f"--human takes MAZE=SCORE (e.g. static_small=110) or MAZE=PATH of "
+                                         f"navrl-play recordings, got {text!r}")
     try:
-        if not sep or not maze:
-            raise ValueError
-        return maze, float(score)
+        return maze, float(value)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--human takes MAZE=SCORE (e.g. static_small=110), got {text!r}") from None
+        return maze, Path(value)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -38,8 +40,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--top", type=int, default=5, help="top runs by AUC averaged per agent x maze (default 5)")
     parser.add_argument("--horizon", type=int, default=None,
                         help="cut every curve at this many agent steps; AUC and score over that span")
-    parser.add_argument("--human", type=_human, action="append", default=[], metavar="MAZE=SCORE",
-                        help="human reference score of a maze, for Table 1's %% Human (repeatable)")
+    parser.add_argument("--human", type=_human, action="append", default=[], metavar="MAZE=SCORE|PATH",
+                        help="human reference of a maze for Table 1's %% Human: a score, or navrl-play "
+                             "recordings (a file or folder) whose complete episodes give it (repeatable)")
+    parser.add_argument("--human-dir", type=Path, default=Path("runs/human"),
+                        help="navrl-play recordings for every maze without --human (default runs/human; "
+                             "skipped when missing)")
     parser.add_argument("--finished-only", action="store_true", help="leave out runs still in progress")
     parser.add_argument("--formats", nargs="+", default=["png", "svg"], choices=("png", "svg", "pdf"),
                         help="figure formats (default: png svg)")
@@ -59,12 +65,35 @@ def main(argv: list[str] | None = None) -> None:
     from navrl.report import NoRunsError, make_report  # after argument errors: they stay instant
 
     try:
-        report = make_report(args.roots, args.out, k=args.top, horizon=args.horizon, human=dict(args.human),
+        human = human_scores(dict(args.human), args.human_dir)
+    except (ValueError, FileNotFoundError) as err:
+        parser.error(str(err))
+    try:
+        report = make_report(args.roots, args.out, k=args.top, horizon=args.horizon, human=human,
                              finished_only=args.finished_only, formats=args.formats)
     except NoRunsError as err:
         parser.exit(2, f"navrl-report: error: {err}\n")
     sys.stdout.write(report.markdown)
     sys.stdout.write(f"\nnavrl-report: wrote {len(report.files)} files to {args.out}\n")
+
+
+def human_scores(given: dict[str, float | Path], folder: Path | None) -> dict[str, float]:
+    """Scores per maze: every maze recorded under ``folder`` (when it exists), then ``--human`` on top."""
+    from navrl.play.record import human_reference, human_references
+
+    refs = human_references(folder) if folder is not None and folder.exists() else {}
+    for maze, value in given.items():
+        if isinstance(value, Path):
+            ref = human_reference(value, maze)
+            if ref is None:
+                raise ValueError(f"--human {maze}={value}: no complete navrl-play episode on {maze} there")
+            refs[maze] = ref
+        else:
+            refs[maze] = {"score": value, "episodes": None, "files": []}
+    for maze, ref in refs.items():
+        if ref["episodes"]:
+            log.info("human reference on %s: %.2f over %d episodes", maze, ref["score"], ref["episodes"])
+    return {maze: ref["score"] for maze, ref in refs.items()}
 
 
 if __name__ == "__main__":

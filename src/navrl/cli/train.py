@@ -37,8 +37,35 @@ def _app(conf: DictConfig) -> float:
     if hydra_conf.mode == RunMode.MULTIRUN:
         return run_trial(values, run_dir, overrides=list(hydra_conf.overrides.task))
     summary = train(from_conf(values), run_dir)
+    print(end_of_run(summary, run_dir), flush=True)
     auc = summary["auc"]
     return math.nan if auc is None else float(auc)
+
+
+def end_of_run(summary: dict, run_dir: str) -> str:
+    """What a finished run prints: where it is, its score beside the maze's references, what comes next."""
+    def fmt(x: float | None) -> str:
+        return "n/a" if x is None else f"{x:.1f}"
+
+    lines = [f"run directory: {run_dir}"]
+    if summary["final_score"] is None:
+        lines.append(summary.get("note", "no episode finished"))
+    else:
+        refs = [f"{name} {summary[key]:.1f}" for name, key in (("uniform random", "random_score"),
+                                                               ("scripted controller", "scripted_score"))
+                if summary.get(key) is not None]
+        lines.append(f"final score {fmt(summary['final_score'])} per episode (AUC {fmt(summary['auc'])}) on "
+                     f"{summary['maze']} after {summary['agent_steps']} agent steps"
+                     + (f"; {', '.join(refs)}" if refs else ""))
+    more = 2 * summary["agent_steps"]
+    if summary["final_score"] is None:  # as many as the note suggests
+        more = max(more, 4 * summary["window_agent_steps"])
+    lines += [f"curve: {run_dir}/curve.png ({run_dir}/curve.csv)",
+              "next:",
+              f"  navrl-eval run_dir={run_dir}            # test episodes, latency, position decoding",
+              f"  navrl-report {run_dir} --out {run_dir}/report   # figures and tables",
+              f"  navrl-train hydra.run.dir={run_dir} trainer.total_steps={more}   # train on"]
+    return "\n".join(lines)
 
 
 def main() -> None:

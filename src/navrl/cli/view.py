@@ -48,7 +48,7 @@ def main(argv: list[str] | None = None) -> None:
 
     try:
         env = navrl.make_env(args.maze, seed=args.seed, width=args.width, height=args.height,
-                             size=tuple(args.size), layout_seed=args.layout_seed)
+                             size=tuple(args.size), layout_seed=args.layout_seed, depth_image=True)
     except ValueError as err:  # unknown names and bad layout files (LayoutError) alike
         parser.error(str(err))
     name = f"procedural_{args.size[0]}x{args.size[1]}_s{args.layout_seed}" if args.maze == PROCEDURAL \

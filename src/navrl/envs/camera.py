@@ -56,10 +56,13 @@ class FirstPersonCamera:
         occluders: ids of wall boxes that hide what is behind them (see ``ViewCuller``).
         probes: horizontal directions whose distance to the first occluder each render
             measures as well (``probe_distances``; see ``ViewCuller``).
+        depth_far: the depth image's range: ``render``'s ``depth_out`` gets planar
+            depth divided by it, clipped to 1.
     """
 
     def __init__(self, model: mujoco.MjModel, width: int, height: int, camera: str = "eye", *,
-                 cull: bool = True, occluders: Sequence[int] = (), probes: Sequence[float] = ()) -> None:
+                 cull: bool = True, occluders: Sequence[int] = (), probes: Sequence[float] = (),
+                 depth_far: float = 8.0) -> None:
         self._model = model
         self._context = _gl_context_class()(width, height)
         self._context.make_current()
@@ -74,12 +77,24 @@ class FirstPersonCamera:
         self._rect = mujoco.MjrRect(0, 0, width, height)
         self._shape = (height, width, 3)
         self._readback = np.empty(self._shape, dtype=np.uint8)
+        self._depth_readback: np.ndarray | None = None  # allocated at the first depth render
+        # The depth buffer holds d in [0, 1], non-linear in distance; planar depth is
+        # near / (1 - d (1 - near / far)) with OpenGL's clip planes in world units.
+        extent = model.stat.extent
+        self._znear, self._zfar = model.vis.map.znear * extent, model.vis.map.zfar * extent
+        self._depth_far = float(depth_far)
         self._culler = (ViewCuller(model, self._camera.fixedcamid, width, height, occluders, probes)
                         if cull else None)
         self._option.geomgroup[CULLED_GROUP] = 0
 
-    def render(self, data: mujoco.MjData, out: np.ndarray | None = None) -> np.ndarray:
-        """The camera's view of ``data``'s state, top row first, written into ``out`` when given."""
+    def render(self, data: mujoco.MjData, out: np.ndarray | None = None,
+               depth_out: np.ndarray | None = None) -> np.ndarray:
+        """The camera's view of ``data``'s state, top row first, written into ``out`` when given.
+
+        With ``depth_out`` (float32 ``(height, width)`` or ``(height, width, 1)``) the
+        same render's depth buffer is read back as well, as planar depth over
+        ``depth_far`` clipped to 1.
+        """
         self._context.make_current()
         try:
             if self._culler is not None:
@@ -90,7 +105,16 @@ class FirstPersonCamera:
             if self._culler is not None:
                 self._culler.restore()
         mujoco.mjr_render(self._rect, self._scene, self._mjr)
-        mujoco.mjr_readPixels(self._readback, None, self._rect, self._mjr)
+        if depth_out is None:
+            mujoco.mjr_readPixels(self._readback, None, self._rect, self._mjr)
+        else:
+            if self._depth_readback is None:
+                self._depth_readback = np.empty(self._shape[:2], dtype=np.float32)
+            mujoco.mjr_readPixels(self._readback, self._depth_readback, self._rect, self._mjr)
+            d = self._depth_readback[::-1]
+            near, far = self._znear, self._zfar
+            planar = near / (1.0 - d * (1.0 - near / far))
+            np.minimum(planar * (1.0 / self._depth_far), 1.0, out=depth_out.reshape(self._shape[:2]))
         if out is None:
             out = np.empty(self._shape, dtype=np.uint8)
         np.copyto(out, self._readback[::-1])  # OpenGL rows run bottom-up

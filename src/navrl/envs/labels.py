@@ -15,7 +15,7 @@ import numpy as np
 # {0, .05, .175, .3, .425, .55, .675, .8, 1} are uniform on its transformed Z-buffer
 # ((z / 255) ** 10), which is not ours; ours are the octiles of normalised depth over
 # uniformly random poses on the free space of static_small and static_large
-# (benchmarks/depth_classes.py; histogram in the README), so the 8 classes are about
+# (benchmarks/depth_classes.py; histogram in docs/envs.md), so the 8 classes are about
 # equally frequent. In squares the edges are 0.38, 0.49, 0.59, 0.74, 1.05, 1.46 and
 # 2.18; the last band holds everything farther, up to the far range and the sky.
 DEPTH_EDGES = (0.0, 0.047, 0.061, 0.074, 0.092, 0.131, 0.182, 0.272, 1.0)

@@ -26,7 +26,10 @@ Metadata keys: ``@position_grid RxC`` (the position-decoding grid; default the
 maze-cell grid of an odd-sized DeepMind-Lab layout, else one class per square),
 ``@episode_steps N`` (env steps at 60 Hz), ``@refill_on_respawn yes|no`` (restore
 eaten fruit when the agent respawns), ``@respawn_when_cleared yes|no`` (respawn and
-refill once every positive fruit is eaten; a goal is then optional).
+refill once every positive fruit is eaten; a goal is then optional),
+``@redraw_fruit yes|no`` (whether a random-goal episode also redraws the fruit over
+the free floor, the default, or keeps it where the layout puts it, as the I-maze's
+apples along its corridor).
 """
 
 from __future__ import annotations
@@ -66,6 +69,7 @@ class Layout:
     episode_steps: int | None = None
     refill_on_respawn: bool = False
     respawn_when_cleared: bool = False
+    redraw_fruit: bool = True
     source: str = "<string>"
 
     @property
@@ -281,12 +285,12 @@ def _parse_meta(meta: dict[str, tuple[int, str]], shape: tuple[int, int], fail) 
             if not value.isdigit() or int(value) <= 0:
                 raise fail(line, None, f"@episode_steps {value!r}: a positive integer of env steps (60 per second)")
             options["episode_steps"] = int(value)
-        elif key in ("refill_on_respawn", "respawn_when_cleared"):
+        elif key in ("refill_on_respawn", "respawn_when_cleared", "redraw_fruit"):
             if value.lower() not in _BOOL:
                 raise fail(line, None, f"@{key} {value!r}: write yes or no")
             options[key] = _BOOL[value.lower()]
         else:
             raise fail(line, None,
                        f"unknown metadata key @{key}; known: @position_grid, @episode_steps, "
-                       "@refill_on_respawn, @respawn_when_cleared")
+                       "@refill_on_respawn, @respawn_when_cleared, @redraw_fruit")
     return options

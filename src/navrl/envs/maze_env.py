@@ -51,6 +51,10 @@ class MazeConfig:
         eta1, eta2: loop-closure thresholds in squares.
         truth: include the ``truth`` sub-dict (position, cell, events: for metrics and
             analysis; training leaves it out, since neither the loss nor the curve reads it).
+        depth_image: also render ``depth_image``, the planar depth of every pixel from
+            the camera's depth buffer, normalised as the depth targets are (divided by
+            ``depth_far``, clipped to 1): the RGBD agent's fourth input channel. Off by
+            default, so that other agents pay nothing for it.
     """
 
     width: int = 84
@@ -66,6 +70,7 @@ class MazeConfig:
     eta1: float = 1.0
     eta2: float = 2.0
     truth: bool = True
+    depth_image: bool = False
     dynamics: Dynamics = Dynamics()
 
     def __post_init__(self) -> None:
@@ -73,8 +78,9 @@ class MazeConfig:
             value = getattr(self, name)
             if not isinstance(value, int) or value <= 0:
                 raise ValueError(f"{name} must be a positive integer, got {value!r}")
-        if not isinstance(self.truth, bool):
-            raise ValueError(f"truth must be true or false, got {self.truth!r}")
+        for name in ("truth", "depth_image"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"{name} must be true or false, got {getattr(self, name)!r}")
         if self.episode_steps is not None and (not isinstance(self.episode_steps, int) or self.episode_steps <= 0):
             raise ValueError(f"episode_steps must be a positive integer of env steps, got {self.episode_steps!r}")
         if len(self.depth_shape) != 2 or min(self.depth_shape) <= 0:
@@ -191,6 +197,8 @@ class MazeEnv(EnvBase):
         )
         if not cfg.truth:
             del spec[keys.TRUTH]
+        if cfg.depth_image:
+            spec[keys.DEPTH_IMAGE] = Bounded(0.0, 1.0, (cfg.height, cfg.width, 1), dtype=torch.float32)
         self.observation_spec = spec
         self.action_spec = Categorical(NUM_ACTIONS, shape=())
         self.reward_spec = Unbounded((1,), dtype=torch.float32)
@@ -214,7 +222,7 @@ class MazeEnv(EnvBase):
 
     def _arrays(self, n: int) -> StepArrays:
         cfg = self.config
-        return StepArrays.empty(n, cfg.height, cfg.width, cfg.depth_shape)
+        return StepArrays.empty(n, cfg.height, cfg.width, cfg.depth_shape, depth_image=cfg.depth_image)
 
     def _reset_world(self, out: StepArrays, i: int) -> None:
         """A new episode; its first observation goes to row ``i`` of ``out``."""
@@ -289,7 +297,7 @@ class MazeEnv(EnvBase):
         else:
             self._goal_xy = tuple(float(v) for v in layout.to_world(*goal))
             self.model.geom_pos[self._goal_geom] = (*self._goal_xy, 0.45)
-        if self.config.random_goal and self._fruit_geoms:
+        if self.config.random_goal and layout.redraw_fruit and self._fruit_geoms:
             free = [sq for sq in self._floor if sq != goal]
             picks = self._rng.choice(len(free), size=min(len(free), len(self._fruit_geoms)), replace=False)
             squares = [free[i] for i in picks]
@@ -328,7 +336,7 @@ class MazeEnv(EnvBase):
         vx, vy, wz = self.data.qvel
         position = np.array([x, y])
         loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
-        self._render(out.pixels[i])
+        self._render(out.pixels[i], None if out.depth_image is None else out.depth_image[i])
         # The camera's culling rays measured each depth column's first wall too (the same pose).
         wall = self._camera.probe_distances
         depth = self.depth_at(x, y, yaw) if wall is None else self._depth_from_walls(wall)
@@ -367,11 +375,12 @@ class MazeEnv(EnvBase):
         depth = np.minimum(np.where(wall <= rays.over_top, wall, np.inf), rays.floor)
         return np.minimum(depth * (1.0 / self.config.depth_far), 1.0)
 
-    def _render(self, out: np.ndarray | None = None) -> np.ndarray:
+    def _render(self, out: np.ndarray | None = None, depth_out: np.ndarray | None = None) -> np.ndarray:
         if self._camera is None:
             self._camera = FirstPersonCamera(self.model, self.config.width, self.config.height,
-                                             occluders=self._walls, probes=-self._depth_rays.left)
-        return self._camera.render(self.data, out)
+                                             occluders=self._walls, probes=-self._depth_rays.left,
+                                             depth_far=self.config.depth_far)
+        return self._camera.render(self.data, out, depth_out)
 
     @property
     def goal_square(self) -> tuple[int, int] | None:

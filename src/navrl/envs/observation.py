@@ -37,10 +37,13 @@ class StepArrays:
     floats: np.ndarray  # float32 (N, 11): velocity (6), r_{t-1}, x, y, heading, reward
     ints: np.ndarray  # int64 (N, 4): loop closure, cell, position class, goal cell
     flags: np.ndarray  # bool (N, 6): goal, respawned, fruit, done, terminated, truncated
+    depth_image: np.ndarray | None = None  # float32 (N, H, W, 1), when the env renders it
 
     @classmethod
-    def empty(cls, n: int, height: int, width: int, depth_shape: tuple[int, int]) -> StepArrays:
+    def empty(cls, n: int, height: int, width: int, depth_shape: tuple[int, int], *,
+              depth_image: bool = False) -> StepArrays:
         return cls(
+            depth_image=np.empty((n, height, width, 1), dtype=np.float32) if depth_image else None,
             pixels=np.empty((n, height, width, 3), dtype=np.uint8),
             depth=np.empty((n, *depth_shape), dtype=np.float32),
             depth_class=np.empty((n, *depth_shape), dtype=np.int64),
@@ -51,7 +54,8 @@ class StepArrays:
         )
 
     def copy(self) -> StepArrays:
-        return StepArrays(**{f.name: getattr(self, f.name).copy() for f in dataclasses.fields(self)})
+        return StepArrays(**{f.name: None if getattr(self, f.name) is None else getattr(self, f.name).copy()
+                             for f in dataclasses.fields(self)})
 
     def tensordict(self, *, single: bool, step: bool, truth: bool) -> TensorDictBase:
         """The step as a TensorDict: batch ``[N]``, or ``[]`` with ``single`` (row 0).
@@ -61,7 +65,8 @@ class StepArrays:
             step: include reward and the done flags (a step's output, not a reset's).
             truth: include the ``truth`` sub-dict (ground truth for analysis).
         """
-        t = {f.name: torch.from_numpy(getattr(self, f.name)) for f in dataclasses.fields(self)}
+        t = {f.name: torch.from_numpy(getattr(self, f.name)) for f in dataclasses.fields(self)
+             if getattr(self, f.name) is not None}
         if single:
             t = {k: v[0] for k, v in t.items()}
         batch = torch.Size([]) if single else torch.Size([self.pixels.shape[0]])
@@ -81,6 +86,8 @@ class StepArrays:
             keys.PREV_REWARD: floats[..., F_PREV_REWARD:F_PREV_REWARD + 1],
             keys.TARGETS: targets,
         }
+        if "depth_image" in t:
+            out[keys.DEPTH_IMAGE] = t["depth_image"]
         if truth:
             out[keys.TRUTH] = TensorDict._new_unsafe(
                 {

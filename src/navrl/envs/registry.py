@@ -11,24 +11,33 @@ from navrl.envs.layout import Layout, load_layout
 
 @dataclasses.dataclass(frozen=True)
 class MazeEntry:
-    """A registered maze: its layout file, goal rule, episode length and Gymnasium id."""
+    """A registered maze: its layout file, goal rule, episode length, Gymnasium id and reference scores.
+
+    ``random_score`` and ``scripted_score`` are the mean return per episode of a
+    uniform-random policy and of the scripted controller at the default options,
+    as ``benchmarks/learning.py`` measures them (docs/training.md, "Reference
+    scores"); runs print their final score beside them.
+    """
 
     layout_file: str
     random_goal: bool
     episode_steps: int
     gym_id: str
+    random_score: float | None = None
+    scripted_score: float | None = None
 
 
 MAZES: dict[str, MazeEntry] = {
-    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0"),
-    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0"),
-    "static_large": MazeEntry("static_large.txt", False, 10800, "navrl/StaticLarge-v0"),
-    "random_goal_large": MazeEntry("static_large.txt", True, 10800, "navrl/RandomGoalLarge-v0"),
-    "i_maze": MazeEntry("i_maze.txt", True, 3600, "navrl/IMaze-v0"),
-    "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0"),
-    "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0"),
-    "tiny": MazeEntry("tiny.txt", False, 1200, "navrl/Tiny-v0"),
-    "hidden_goal": MazeEntry("hidden_goal.txt", False, 1800, "navrl/HiddenGoal-v0"),
+    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0", 0.85, 58.2),
+    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0", 0.95, 74.6),
+    "static_large": MazeEntry("static_large.txt", False, 10800, "navrl/StaticLarge-v0", 0.62, 133.8),
+    "random_goal_large": MazeEntry("static_large.txt", True, 10800, "navrl/RandomGoalLarge-v0", 1.25, 104.5),
+    "i_maze": MazeEntry("i_maze.txt", True, 3600, "navrl/IMaze-v0", 4.1, 90.7),
+    "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0", 0.17, 15.2),
+    "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0", 12.05,
+                                    189.7),
+    "tiny": MazeEntry("tiny.txt", False, 1200, "navrl/Tiny-v0", 7.18, 133.0),
+    "hidden_goal": MazeEntry("hidden_goal.txt", False, 1800, "navrl/HiddenGoal-v0", 2.87, 70.6),
 }
 PROCEDURAL = "procedural"
 # Episode length of procedural mazes scales with their cell count: 72 env steps per
@@ -39,6 +48,12 @@ PROCEDURAL_STEPS_PER_CELL = 72
 def maze_names() -> list[str]:
     """Every registered name (plus ``procedural``)."""
     return [*MAZES, PROCEDURAL]
+
+
+def known_scores(maze: str) -> tuple[float | None, float | None]:
+    """The (random, scripted) reference scores of a registered maze; ``(None, None)`` for others."""
+    entry = MAZES.get(maze)
+    return (entry.random_score, entry.scripted_score) if entry else (None, None)
 
 
 def layout_path(name: str) -> Path:

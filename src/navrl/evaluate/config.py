@@ -48,6 +48,10 @@ class EvalConfig:
         reference_episodes: episodes per reference (default ``episodes``), on the first
             of the same seeds.
         references_cache: JSON cache of reference scores; default ``<out>/references.json``.
+        human: recorded human episodes (a ``navrl-play`` file or a folder of them); their
+            complete episodes on the tested maze give ``score_human`` and the score as %
+            of it. The default, ``runs/human``, is where ``navrl-play`` writes; no
+            recording there means no human reference. ``null`` turns it off.
         tsne_points: steps embedded by t-SNE (mazes with several goal locations only).
         save_steps: also write every step's record (``steps.npz``, ``navrl.evaluate.steps``;
             large: about 5 kB per agent step before compression).
@@ -68,6 +72,7 @@ class EvalConfig:
     references: bool = True
     reference_episodes: int | None = None
     references_cache: str | None = None
+    human: str | None = "runs/human"
     tsne_points: int = 1500
     save_steps: bool = False
 
@@ -97,6 +102,9 @@ class EvalConfig:
                 raise EvalError(f"{name} must be true or false, got {getattr(self, name)!r}")
         if self.test_maze is not None and not isinstance(self.test_maze, str):
             raise EvalError(f"test_maze must be a maze name or layout path, got {self.test_maze!r}")
+        if self.human is not None and not isinstance(self.human, (str, Path)):
+            raise EvalError(f"human must be the path of navrl-play recordings (a file or a folder) or null, "
+                            f"got {self.human!r}")
         if not isinstance(self.maze_options, dict):
             raise EvalError(f"maze_options must be a mapping of make_env overrides, got {self.maze_options!r}")
 

@@ -221,6 +221,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         raise EvalError(f"no checkpoint at {ckpt}; train the run first (navrl-train hydra.run.dir={run_dir}) "
                         "or pass checkpoint=PATH")
     maze, env_kwargs = env_options(cfg, maze_spec)
+    env_kwargs.update(agent_config(agent_spec.name, **agent_spec.options).env_options)  # RGBD: the depth image
     try:
         base = navrl.make_env(maze, seed=0, **env_kwargs)
     except (TypeError, ValueError, FileNotFoundError) as err:
@@ -250,6 +251,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         laps("episodes")
         metrics, decoder = measure(cfg, agent, episodes, train_idx, test_idx, base.layout, laps)
         result.update(metrics)
+        result.update(human(cfg, maze, result["score"]))
         if cfg.references:
             result.update(references(cfg, maze, env_kwargs, result["score"]))
         else:
@@ -298,6 +300,20 @@ def measure(cfg: EvalConfig, agent: Agent, episodes: list[Episode], train_idx: l
                   depth_accuracy=depth[main_head]["accuracy"] if main_head else None,
                   depth_chance=depth[main_head]["chance"] if main_head else None)
     return result, decoder
+
+
+def human(cfg: EvalConfig, maze: str, score: float) -> dict[str, Any]:
+    """The recorded human reference on ``maze`` (``cfg.human``) and the score as % of it; ``None`` values without."""
+    from navrl.play.record import human_reference
+
+    ref = None
+    if cfg.human is not None and Path(cfg.human).exists():
+        try:
+            ref = human_reference(cfg.human, maze)
+        except ValueError as err:
+            raise EvalError(f"human={cfg.human}: {err}; fix or move the file, or pass human=null") from err
+    return {"score_human": ref["score"] if ref else None, "human_episodes": ref["episodes"] if ref else 0,
+            "score_pct_human": 100.0 * score / ref["score"] if ref and ref["score"] else None}
 
 
 def references(cfg: EvalConfig, maze: str, env_kwargs: dict[str, Any], score: float) -> dict[str, Any]:

@@ -49,7 +49,7 @@ class Actor(TensorDictModuleBase):
         self.lstms = nn.ModuleList([m.lstm for m in lstms])
         # (h, c) keys of each LSTM, as its LSTMModule reads them at the root.
         self._state_keys = [(m.in_keys[1], m.in_keys[2]) for m in lstms]
-        in_keys = [keys.PIXELS] + ([keys.DEPTH] if self.rgbd else [])
+        in_keys = [keys.PIXELS] + ([keys.DEPTH_IMAGE] if self.rgbd else [])
         if self.kind == "nav":
             in_keys += [keys.PREV_REWARD, keys.VELOCITY, keys.PREV_ACTION]
         if lstms:
@@ -80,7 +80,7 @@ class Actor(TensorDictModuleBase):
             return value.reshape(flat, *value.shape[len(batch):])
 
         pixels = inp(keys.PIXELS)
-        features = self.encoder(pixels, inp(keys.DEPTH) if self.rgbd else None)
+        features = self.encoder(pixels, inp(keys.DEPTH_IMAGE) if self.rgbd else None)
         top = features
         states: list[torch.Tensor] = []
         if self.lstms:

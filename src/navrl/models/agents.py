@@ -53,6 +53,9 @@ class AgentConfig:
         depth_loss: ``"classification"`` (8 bands) or ``"regression"`` (the [MSE] variant).
         lstm1_size: units of the Nav core's first LSTM (64 or 128).
         reward_clip: clip rewards to [-1, 1] in the A3C loss (the paper's "*" agents).
+        reward_scale: multiply rewards by this factor in the A3C loss, before any
+            clipping; the paper's earlier ("*") experiments drew it from {0.3, 0.5}
+            (appendix B). ``None`` (the default) leaves them as they are.
     """
 
     core: Core
@@ -64,8 +67,13 @@ class AgentConfig:
     depth_loss: DepthLossKind = "classification"
     lstm1_size: int = 64
     reward_clip: bool = False
+    reward_scale: float | None = None
 
     def __post_init__(self) -> None:
+        if self.reward_scale is not None and not (isinstance(self.reward_scale, (int, float))
+                                                  and self.reward_scale > 0):
+            raise ValueError(f"reward_scale must be a positive number (the paper's 0.3 or 0.5) or None, "
+                             f"got {self.reward_scale!r}")
         if self.core not in ("ff", "lstm", "nav"):
             raise ValueError(f"unknown core {self.core!r}; expected 'ff', 'lstm' or 'nav'")
         if self.depth_loss not in ("classification", "regression"):
@@ -74,6 +82,11 @@ class AgentConfig:
             raise ValueError("D2 and L read the LSTM hidden state; the FF core has none")
         if self.rgbd and self.reward_prediction:
             raise ValueError("reward prediction replays RGB frames only; not with rgbd inputs")
+
+    @property
+    def env_options(self) -> dict[str, Any]:
+        """``make_env`` options the agent's inputs need: the depth image for RGBD."""
+        return {"depth_image": True} if self.rgbd else {}
 
 
 #: The paper's agents. The reward-clipped "*" versions are the same configs with
@@ -221,6 +234,9 @@ def make_agent(name: str, env: Any, **overrides: Any) -> Agent:
     """
     config = agent_config(name, **overrides)
     obs = env.observation_spec
+    if config.rgbd and keys.DEPTH_IMAGE not in obs.keys():
+        raise ValueError(f"{name} takes the depth image as an input: make its env with depth_image=True "
+                         f"(navrl.make_env(..., depth_image=True); navrl-train and navrl-eval do so)")
     height, width = obs[keys.PIXELS].shape[-3:-1]
     depth_shape = tuple(obs[keys.DEPTH].shape[-2:])
     n_bands = _n_classes(obs[keys.DEPTH_CLASS])

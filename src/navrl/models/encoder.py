@@ -5,7 +5,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import torch
-import torch.nn.functional as F
 from tensordict.nn import TensorDictModule
 from tensordict.utils import NestedKey
 from torch import nn
@@ -25,8 +24,8 @@ class ConvEncoder(nn.Module):
     The architecture of Mnih et al. (2016) used in Mirowski et al. (2017), appendix B.
     Takes uint8 channels-last images with any leading batch/time dimensions and
     scales them to [0, 1] inside. With ``depth_channel=True`` (the RGBD-input agent
-    of appendix C.2) a depth map in [0, 1] is resized to the image size (nearest
-    neighbour) and stacked as a fourth input channel.
+    of appendix C.2) the env's depth image (``depth_image``: planar depth at the
+    camera's resolution, in [0, 1]) is stacked as a fourth input channel.
 
     Args:
         height: image height in pixels.
@@ -62,15 +61,17 @@ class ConvEncoder(nn.Module):
 
         Args:
             pixels: uint8 ``(*batch, H, W, 3)``.
-            depth: float ``(*batch, h, w)`` in [0, 1]; required with ``depth_channel``.
+            depth: float ``(*batch, H, W, 1)`` in [0, 1]; required with ``depth_channel``.
         """
         batch = pixels.shape[:-3]
         x = pixels.reshape(-1, *pixels.shape[-3:]).permute(0, 3, 1, 2).float().div(255.0)
         if self.depth_channel:
             if depth is None:
                 raise ValueError("this encoder takes depth as an input channel")
-            d = depth.reshape(-1, 1, *depth.shape[-2:]).to(x.dtype)
-            d = F.interpolate(d, size=(self.height, self.width), mode="nearest")
+            if tuple(depth.shape[-3:]) != (*x.shape[-2:], 1):
+                raise ValueError(f"the depth image must be (H, W, 1) at the image's size {tuple(x.shape[-2:])}, "
+                                 f"got {tuple(depth.shape[-3:])}")
+            d = depth.reshape(-1, *depth.shape[-3:]).permute(0, 3, 1, 2).to(x.dtype)
             x = torch.cat([x, d], dim=1)
         return self.conv(x).reshape(*batch, self.conv_features)
 
@@ -85,7 +86,7 @@ def make_encoder(
     *,
     depth_channel: bool = False,
     pixels_key: NestedKey = keys.PIXELS,
-    depth_key: NestedKey = keys.DEPTH,
+    depth_key: NestedKey = keys.DEPTH_IMAGE,
     out_key: NestedKey = keys.FEATURES,
 ) -> TensorDictModule:
     """Wraps a :class:`ConvEncoder` reading ``pixels`` (and depth for RGBD) into ``features``."""

@@ -58,6 +58,8 @@ class A3CLoss(LossModule):
         critic_coeff: weight of the value loss.
         reward_clip: clip rewards to [-reward_clip, reward_clip] before the returns
             (1.0 for the paper's "*" agents); ``None`` for no clipping.
+        reward_scale: multiply rewards by this before clipping (the paper's earlier
+            experiments: 0.3 or 0.5); ``None`` for none.
         truncation: ``"cut"`` treats every episode end as terminal, as A3C does
             with a time limit; ``"bootstrap"`` bootstraps truncated (not terminated)
             episodes from V of their final state.
@@ -106,6 +108,7 @@ class A3CLoss(LossModule):
         entropy_coeff: float = 5e-4,
         critic_coeff: float = 0.5,
         reward_clip: float | None = None,
+        reward_scale: float | None = None,
         truncation: Literal["cut", "bootstrap"] = "cut",
         reduction: Literal["mean", "sum"] = "mean",
     ) -> None:
@@ -120,6 +123,7 @@ class A3CLoss(LossModule):
         self.register_coeff_buffer("entropy_coeff", entropy_coeff)
         self.register_coeff_buffer("critic_coeff", critic_coeff)
         self.register_coeff_buffer("reward_clip", reward_clip)
+        self.register_coeff_buffer("reward_scale", reward_scale)
 
     @property
     def in_keys(self) -> list[NestedKey]:
@@ -193,6 +197,8 @@ class A3CLoss(LossModule):
         done = tensordict.get(("next", k.done))
         terminated = tensordict.get(("next", k.terminated), done)
         reward = tensordict.get(("next", k.reward))
+        if self.reward_scale is not None:
+            reward = reward * self.reward_scale
         if self.reward_clip is not None:
             reward = reward.clamp(-self.reward_clip, self.reward_clip)
         with torch.no_grad():

@@ -65,10 +65,20 @@ class CompositeLoss(LossModule):
             out.update(term(tensordict))
         return out
 
+    #: The A3C term's entries; every other ``loss_*`` entry is auxiliary.
+    RL_TERMS = ("loss_objective", "loss_critic", "loss_entropy")
+
     @staticmethod
     def total(losses: TensorDictBase) -> torch.Tensor:
         """Sum of the ``loss_*`` entries of a loss output."""
         return sum(v for k, v in losses.items() if k.startswith("loss_"))
+
+    @classmethod
+    def split(cls, losses: TensorDictBase) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """The RL (A3C) part of :meth:`total` and the auxiliary part (``None`` without auxiliary terms)."""
+        rl = sum(losses[k] for k in cls.RL_TERMS)
+        aux = [v for k, v in losses.items() if k.startswith("loss_") and k not in cls.RL_TERMS]
+        return rl, (sum(aux) if aux else None)
 
 
 def make_loss(
@@ -89,7 +99,7 @@ def make_loss(
     """The loss for ``agent``: A3C plus the auxiliary terms its config names.
 
     Reward clipping to [-1, 1] follows ``agent.config.reward_clip`` (the "*"
-    agents); the depth loss kind follows ``agent.config.depth_loss``. The beta
+    agents), reward scaling ``agent.config.reward_scale``; the depth loss kind follows ``agent.config.depth_loss``. The beta
     defaults are the low ends of the paper's sweep sets ({3.33, 10, 33} for D1,
     {1, 3.33, 10} for D2 and L); beta_r, not given in the paper, defaults to 1.
 
@@ -106,6 +116,7 @@ def make_loss(
         entropy_coeff=entropy_coeff,
         critic_coeff=critic_coeff,
         reward_clip=1.0 if config.reward_clip else None,
+        reward_scale=config.reward_scale,
         truncation=truncation,
     )
     terms: list[LossModule] = []

@@ -32,7 +32,8 @@ HEAD_WEIGHTS = {"depth_d1": "beta_d1", "depth_d2": "beta_d2", "loop_closure": "b
 
 TABLE1_COLUMNS = ("maze", "agent", "agent_name", "runs", "auc", "score", "pct_human", "best_run",
                   "eval_goals", "eval_episodes", "eval_position_accuracy", "eval_latency_first_s",
-                  "eval_latency_later_s", "eval_score", "eval_score_pct_scripted", "eval_loop_closure_f1")
+                  "eval_latency_later_s", "eval_score", "eval_score_pct_scripted", "eval_score_pct_human",
+                  "eval_loop_closure_f1")
 RUN_COLUMNS = ("maze", "agent", "rank", "status", "auc", "final_score", "agent_steps", "trainer", "seed",
                "lr", "entropy_coeff", "chunk_len", "beta_d1", "beta_d2", "beta_l", "beta_r", "reward_clip",
                "total_steps", "path", "error")
@@ -60,6 +61,7 @@ def eval_columns(evaluation: Mapping[str, Any] | None) -> dict[str, Any]:
         "eval_latency_later_s": _num(e.get("latency_later_s")),
         "eval_score": _num(e.get("score")),
         "eval_score_pct_scripted": _num(e.get("score_pct_scripted")),
+        "eval_score_pct_human": _num(e.get("score_pct_human")),
         "eval_loop_closure_f1": _num(e.get("loop_closure_f1")),
     }
 

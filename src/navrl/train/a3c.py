@@ -210,7 +210,7 @@ def _worker(rank: int, stream: int, cfg: TrainConfig, shared: Agent, stats: list
         optimizer = SharedRMSprop(shared.parameters(), lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
         for p, state in zip(shared.parameters(), stats):
             optimizer.state[p] = state  # the parent's shared statistics
-        env = make_train_env(cfg.maze.name, env_seed(cfg.seed, stream, rank), cfg.maze.kwargs(),
+        env = make_train_env(cfg.maze.name, env_seed(cfg.seed, stream, rank), cfg.env_kwargs(),
                              shared.make_transform())
         local = make_agent(cfg.agent.name, env, **cfg.agent.options)
         local.load_state_dict(shared.state_dict())

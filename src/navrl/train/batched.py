@@ -35,7 +35,7 @@ from torchrl.weight_update import SharedMemWeightSyncScheme
 from navrl.models import Agent
 from navrl.objectives import CompositeLoss, make_loss
 from navrl.train.config import TrainConfig
-from navrl.train.optim import SharedRMSprop, annealed_lr, set_lr
+from navrl.train.optim import SharedRMSprop, SplitOptimizer, annealed_lr, set_lr
 from navrl.train.run import (
     Run,
     build_agent,
@@ -61,7 +61,8 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     agent, action_repeat = build_agent(cfg)
     learner = agent if device.type == "cpu" else copy.deepcopy(agent).to(device)
     loss = make_loss(learner, seed=cfg.seed, **cfg.loss)
-    optimizer = make_optimizer(cfg, learner.parameters())
+    split = cfg.aux_update == "separate" and bool(loss.auxiliary)
+    optimizer = make_optimizer(cfg, learner.parameters(), split=split)
     run = Run(run_dir, cfg, learner, optimizer, action_repeat=action_repeat, trainer="batched")
     if run.done:
         return run.finish()
@@ -115,14 +116,45 @@ def _update(run: Run, cfg: TrainConfig, data: Any, loss: Any, optimizer: torch.o
     set_lr(optimizer, lr)
     losses = loss(data)
     optimizer.zero_grad(set_to_none=True)
-    (CompositeLoss.total(losses) * scale).backward()
-    grad_norm = torch.nn.utils.clip_grad_norm_(params, cfg.max_grad_norm)
-    if run.guard.check(losses, grad_norm, run.agent_steps):
-        optimizer.step()
-        run.updates += 1
+    if isinstance(optimizer, SplitOptimizer):
+        grad_norm = _split_step(run, cfg, losses, optimizer, params, scale)
+    else:
+        (CompositeLoss.total(losses) * scale).backward()
+        grad_norm = torch.nn.utils.clip_grad_norm_(params, cfg.max_grad_norm)
+        if run.guard.check(losses, grad_norm, run.agent_steps):
+            optimizer.step()
+            run.updates += 1
     optimizer.zero_grad(set_to_none=True)
     if run.updates % cfg.log_every == 0 or run.done:
         run.log({**loss_scalars(losses), "grad_norm": float(grad_norm), "lr": lr})
+
+
+def _split_step(run: Run, cfg: TrainConfig, losses: Any, optimizer: SplitOptimizer,
+                params: list[torch.nn.Parameter], scale: int) -> torch.Tensor:
+    """An RL step and an auxiliary step, each clipped on its own; both skipped if either is not finite.
+
+    Both gradients are taken before either step (a step changes the parameters the
+    other backward pass needs). The auxiliary loss gives the policy and value heads no
+    gradient, so its optimiser leaves them alone. Returns the larger of the two norms.
+    """
+    rl, aux = CompositeLoss.split(losses)
+    steps = []
+    for opt, term, retain in ((optimizer.rl, rl, True), (optimizer.aux, aux, False)):
+        grads = torch.autograd.grad(term * scale, params, retain_graph=retain, allow_unused=True)
+        used = [(p, g) for p, g in zip(params, grads) if g is not None]
+        norm = torch.linalg.vector_norm(torch.stack([torch.linalg.vector_norm(g) for _, g in used]))
+        factor = torch.clamp(cfg.max_grad_norm / (norm + 1e-6), max=1.0)  # as clip_grad_norm_ does
+        steps.append((opt, [(p, g.mul_(factor)) for p, g in used], norm))
+    grad_norm = torch.maximum(steps[0][2], steps[1][2])
+    if run.guard.check(losses, grad_norm, run.agent_steps):
+        for opt, used, _ in steps:
+            for p in params:
+                p.grad = None
+            for p, g in used:
+                p.grad = g
+            opt.step()
+        run.updates += 1
+    return grad_norm
 
 
 @contextlib.contextmanager
@@ -136,8 +168,16 @@ def _threads(n: int) -> Iterator[None]:
         torch.set_num_threads(before)
 
 
-def make_optimizer(cfg: TrainConfig, parameters: Iterable[torch.nn.Parameter]) -> torch.optim.Optimizer:
-    """``trainer.optimizer``: Adam, or A3C's RMSProp (:class:`SharedRMSprop`), with the trainer's values."""
+def make_optimizer(cfg: TrainConfig, parameters: Iterable[torch.nn.Parameter], *,
+                   split: bool = False) -> torch.optim.Optimizer | SplitOptimizer:
+    """``trainer.optimizer``: Adam, or A3C's RMSProp (:class:`SharedRMSprop`), with the trainer's values.
+
+    With ``split`` (``trainer.aux_update=separate`` on an agent with auxiliary losses),
+    two of them, for the RL and the auxiliary losses (:class:`SplitOptimizer`).
+    """
+    if split:
+        parameters = list(parameters)
+        return SplitOptimizer(make_optimizer(cfg, parameters), make_optimizer(cfg, parameters))
     if cfg.optimizer == "adam":
         return torch.optim.Adam(parameters, lr=cfg.lr, eps=cfg.rmsprop_eps)
     return SharedRMSprop(parameters, lr=cfg.lr, alpha=cfg.rmsprop_alpha, eps=cfg.rmsprop_eps)
@@ -182,7 +222,7 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
     workers, per_worker, T = resolve_workers(cfg.num_workers), cfg.envs_per_worker, cfg.chunk_len
     transform = agent.make_transform()
     env_fns = [
-        partial(make_worker_env, cfg.maze.name, env_seed(cfg.seed, stream, w * per_worker), cfg.maze.kwargs(),
+        partial(make_worker_env, cfg.maze.name, env_seed(cfg.seed, stream, w * per_worker), cfg.env_kwargs(),
                 transform, per_worker if per_worker > 1 else None)
         for w in range(workers)
     ]

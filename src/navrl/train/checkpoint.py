@@ -114,9 +114,13 @@ def load_checkpoint(path: str | Path, *, agent: torch.nn.Module | None = None) -
         raise CheckpointError(f"{path} is not a navrl checkpoint (expected format {FORMAT!r})")
     if agent is not None:
         name = getattr(agent, "name", type(agent).__name__)
-        config = getattr(agent, "config", None)
-        config = dataclasses.asdict(config) if dataclasses.is_dataclass(config) else {}
-        if payload["agent"] != name or _normalise(payload["agent_config"]) != _normalise(config):
+        config_obj = getattr(agent, "config", None)
+        config = dataclasses.asdict(config_obj) if dataclasses.is_dataclass(config_obj) else {}
+        # A field added to the config since the checkpoint was written reads as its default.
+        defaults = {f.name: f.default for f in dataclasses.fields(config_obj)
+                    if f.default is not dataclasses.MISSING} if config else {}
+        saved = {**{k: v for k, v in defaults.items() if k not in payload["agent_config"]}, **payload["agent_config"]}
+        if payload["agent"] != name or _normalise(saved) != _normalise(config):
             raise CheckpointError(
                 f"{path} was written for agent {payload['agent']!r} ({payload['agent_config']}), "
                 f"not {name!r} ({config}); use another run directory or the same agent"

@@ -70,6 +70,11 @@ class TrainConfig:
         optimizer: ``"rmsprop"`` (A3C's shared RMSProp) or ``"adam"`` (torch's Adam,
             batched only; ``rmsprop_eps`` is then Adam's epsilon).
         collector: ``"sync"`` (``MultiSyncCollector``, on-policy) or ``"async"`` (batched only).
+        aux_update: ``"joint"`` steps the optimiser once on the sum of the RL and auxiliary
+            losses; ``"separate"`` (batched only) takes one step on the RL loss and another,
+            with an optimiser of its own, on the auxiliary losses, as the paper's workers
+            applied the auxiliary gradients as updates of their own (appendix: "about twice
+            as many gradient updates"). Agents without auxiliary losses are unaffected.
         loss: ``navrl.objectives.make_loss`` keywords (gamma, entropy_coeff, beta_d1, ...).
         seed: everything derives from it.
         curve_window: learning-curve window in agent steps (12,500 = 5e4 env steps).
@@ -101,6 +106,7 @@ class TrainConfig:
     num_workers: int | None = 2
     envs_per_worker: int = 8
     collector: Literal["sync", "async"] = "sync"
+    aux_update: Literal["joint", "separate"] = "joint"
     loss: dict[str, Any] = field(default_factory=dict)
     seed: int = 0
     curve_window: int = 12_500
@@ -131,6 +137,12 @@ class TrainConfig:
         if unknown:
             raise ValueError(f"unknown training option(s) {sorted(unknown)}; valid: {sorted(names)}")
         return cls(**values)
+
+    def env_kwargs(self) -> dict[str, Any]:
+        """The maze's ``make_env`` options and what the agent's inputs need (the RGBD agent's depth image)."""
+        from navrl.models.agents import agent_config
+
+        return {**self.maze.kwargs(), **agent_config(self.agent.name, **self.agent.options).env_options}
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -206,6 +218,8 @@ def _check_ranges(cfg: TrainConfig) -> None:
             raise ValueError(f"trainer.device {cfg.device!r} is not a torch device; use cpu, cuda, cuda:N or auto") from err
     if cfg.trainer == "a3c" and cfg.device not in ("cpu", "auto"):
         raise ValueError(f"device={cfg.device!r} is for trainer=batched; a3c's Hogwild workers share CPU memory")
+    if cfg.aux_update == "separate" and cfg.trainer == "a3c":
+        raise ValueError("trainer.aux_update=separate is for trainer=batched; a3c's workers take one joint step")
     if cfg.optimizer == "adam" and cfg.trainer == "a3c":
         raise ValueError("optimizer=adam is for trainer=batched; a3c shares RMSProp statistics across workers")
 

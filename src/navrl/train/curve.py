@@ -70,6 +70,11 @@ class LearningCurve:
         self._finished = False
 
     # ------------------------------------------------------------ recording
+    def start(self) -> None:
+        """Creates ``curve.csv`` with its header if it is missing or empty (a run's first step)."""
+        if self.path is not None and (not self.path.exists() or self.path.stat().st_size == 0):
+            atomic_write_text(self.path, _csv_text([]))
+
     def add_episode(self, agent_step: int, episode_return: float) -> None:
         """Records an episode that finished at ``agent_step`` (global count of agent steps).
 
@@ -162,9 +167,22 @@ def _csv_text(points: list[CurvePoint], *, header: bool = True) -> str:
     return out.getvalue()
 
 
+def no_score_note(curve: LearningCurve, agent_steps: int) -> str | None:
+    """Why a curve has no AUC or final score, in words (``None`` when it has them)."""
+    if any(p.episodes > 0 for p in curve.points):
+        return None
+    return (f"no episode finished in {agent_steps} agent steps (all envs together), so the curve, whose "
+            f"windows are {curve.window} agent steps, has no point and the run no AUC or final score: "
+            f"train for longer (each env must finish an episode), e.g. trainer.total_steps={4 * curve.window}")
+
+
 def write_summary(path: str | Path, curve: LearningCurve, *, agent_steps: int, wall_s: float,
                   **extra: Any) -> dict[str, Any]:
-    """Writes ``summary.json`` (``auc``, ``final_score``, ``agent_steps``, ``wall_s`` and ``extra``)."""
+    """Writes ``summary.json`` (``auc``, ``final_score``, ``agent_steps``, ``wall_s`` and ``extra``).
+
+    Without a finished episode ``auc`` and ``final_score`` are null and ``note`` says why.
+    """
+    note = no_score_note(curve, agent_steps)
     summary = {
         "auc": _json_float(curve.auc),
         "final_score": _json_float(curve.final_score),
@@ -174,6 +192,7 @@ def write_summary(path: str | Path, curve: LearningCurve, *, agent_steps: int, w
         "windows": len(curve.points),
         "window_agent_steps": curve.window,
         **extra,
+        **({"note": note} if note else {}),
     }
     atomic_write_text(path, json.dumps(summary, indent=2) + "\n")
     return summary

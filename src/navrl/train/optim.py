@@ -77,7 +77,36 @@ def annealed_lr(initial_lr: float, agent_steps: int, total_steps: int) -> float:
     return initial_lr * max(0.0, 1.0 - agent_steps / total_steps)
 
 
-def set_lr(optimizer: Optimizer, lr: float) -> None:
+class SplitOptimizer:
+    """Two optimisers over the same parameters: one for the RL loss, one for the auxiliary losses.
+
+    Each keeps its own statistics (``trainer.aux_update=separate``), so an auxiliary
+    gradient much larger than the RL one does not shrink the RL step, as it does when
+    one Adam normalises their sum. Checkpoints hold both states.
+    """
+
+    def __init__(self, rl: Optimizer, aux: Optimizer) -> None:
+        self.rl, self.aux = rl, aux
+
+    @property
+    def param_groups(self) -> list[dict]:
+        return [*self.rl.param_groups, *self.aux.param_groups]
+
+    def zero_grad(self, set_to_none: bool = True) -> None:
+        self.rl.zero_grad(set_to_none=set_to_none)
+        self.aux.zero_grad(set_to_none=set_to_none)
+
+    def state_dict(self) -> dict:
+        return {"rl": self.rl.state_dict(), "aux": self.aux.state_dict()}
+
+    def load_state_dict(self, state: dict) -> None:
+        if set(state) != {"rl", "aux"}:
+            raise ValueError("not the state of a split (RL and auxiliary) optimiser")
+        self.rl.load_state_dict(state["rl"])
+        self.aux.load_state_dict(state["aux"])
+
+
+def set_lr(optimizer: Optimizer | SplitOptimizer, lr: float) -> None:
     """Sets every parameter group's learning rate."""
     for group in optimizer.param_groups:
         group["lr"] = lr

@@ -1,7 +1,8 @@
 """A run directory and the pieces both trainers share (SPEC sections 4 and 8).
 
-:class:`Run` owns what a run leaves on disk — ``curve.csv``, ``summary.json``,
-``checkpoints/last.pt``, the TorchRL logger's scalars — and the counters; it
+:class:`Run` owns what a run leaves on disk — ``curve.csv`` (its header from the
+first step), ``summary.json``, ``curve.png``, ``checkpoints/last.pt``, the TorchRL
+logger's scalars — and the counters; it
 resumes from the last checkpoint when there is one. :func:`make_train_env` builds
 the training env of one process (the maze worlds, the agent's ``InitTracker`` and
 recurrent-state primers, and a ``RewardSum`` for episode returns); it is a
@@ -25,6 +26,7 @@ from torchrl.record.loggers import Logger, get_logger
 from tqdm import tqdm
 
 import navrl
+from navrl.envs.registry import known_scores
 from navrl.models import Agent, make_agent
 from navrl.models.agents import agent_config
 from navrl.train.atomic import atomic_write_text, remove_stale_temporaries
@@ -37,6 +39,7 @@ from navrl.train.checkpoint import (
 )
 from navrl.train.config import TrainConfig
 from navrl.train.curve import LearningCurve, write_summary
+from navrl.train.curve_plot import plot_curve
 from navrl.train.guard import NonFiniteGuard
 from navrl.train.signals import GracefulStop, TrainingInterrupted, prepare_worker_process
 
@@ -75,7 +78,9 @@ def make_worker_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform:
 
 
 #: Settings a resumed run must share with the run it continues (the curve and the weights depend on them).
-RESUME_KEYS = ("maze", "agent", "trainer", "optimizer", "curve_window")
+RESUME_KEYS = ("maze", "agent", "trainer", "optimizer", "aux_update", "curve_window")
+#: What a setting a run's saved config lacks (written before the setting existed) was.
+_DEFAULTS = {f.name: f.default for f in dataclasses.fields(TrainConfig) if f.default is not dataclasses.MISSING}
 
 
 def _resolved(key: str, value: Any) -> Any:
@@ -98,7 +103,7 @@ def env_seed(seed: int, stream: int, index: int) -> int:
 
 def build_agent(cfg: TrainConfig) -> tuple[Agent, int]:
     """The agent sized for the configured env, and the env's action repeat."""
-    probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.maze.kwargs())
+    probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.env_kwargs())
     try:
         agent = make_agent(cfg.agent.name, probe, **cfg.agent.options)
         return agent, probe.config.action_repeat
@@ -140,6 +145,8 @@ class Run:
         self.resumed = self._maybe_resume()
         # Written before any worker starts: an unwritable run directory fails here, with the fix.
         atomic_write_text(self.dir / "train_config.json", json.dumps(cfg.to_dict(), indent=2, default=str) + "\n")
+        self.curve.start()
+        self.last_return: float | None = None  # of the last finished episode, for the progress bar
         self.logger = self._make_logger()
         self._t0 = time.monotonic()
         self._bar = tqdm(total=cfg.total_steps, initial=min(self.agent_steps, cfg.total_steps), unit="step",
@@ -176,6 +183,7 @@ class Run:
         if not saved:
             return
         now = json.loads(json.dumps(self.cfg.to_dict(), default=str))
+        saved = {**{k: v for k, v in _DEFAULTS.items() if k not in saved}, **saved}
         differ = [k for k in RESUME_KEYS if _resolved(k, saved.get(k)) != _resolved(k, now.get(k))]
         if differ:
             detail = "; ".join(f"{k}: {saved.get(k)!r} in the run, {now.get(k)!r} now" for k in differ)
@@ -208,6 +216,7 @@ class Run:
     def add_episode(self, agent_step: int, episode_return: float) -> None:
         self.curve.add_episode(agent_step, episode_return)
         self.episodes += 1
+        self.last_return = float(episode_return)
 
     def advance(self, steps: int) -> None:
         """Counts ``steps`` more agent steps (all envs together)."""
@@ -224,7 +233,8 @@ class Run:
         if self.logger is not None:
             for name, value in scalars.items():
                 self.logger.log_scalar(name, float(value), step=self.agent_steps)
-        self._bar.set_postfix(ret=f"{self.curve.final_score:.1f}", refresh=False)
+        if self.last_return is not None:  # nothing to show before the first episode ends
+            self._bar.set_postfix(last_episode=f"{self.last_return:.1f}", refresh=False)
 
     @property
     def elapsed(self) -> float:
@@ -278,10 +288,17 @@ class Run:
         self._bar.close()
         if self.logger is not None and hasattr(self.logger, "experiment") and hasattr(self.logger.experiment, "save"):
             self.logger.experiment.save()
+        random_score, scripted_score = known_scores(self.cfg.maze.name)
         summary = write_summary(self.dir / "summary.json", self.curve, agent_steps=self.agent_steps,
                                 wall_s=self.elapsed, trainer=self.trainer, agent=self.cfg.agent.name,
                                 maze=self.cfg.maze.name, updates=self.updates, episodes=self.episodes,
-                                skipped_updates=self.guard.skipped, worker_restarts=self.worker_restarts)
+                                skipped_updates=self.guard.skipped, worker_restarts=self.worker_restarts,
+                                random_score=random_score, scripted_score=scripted_score)
+        plot_curve(self.curve.points, self.dir / "curve.png", window=self.curve.window,
+                   title=f"{self.cfg.agent.name} on {self.cfg.maze.name} ({self.trainer}, seed {self.cfg.seed})",
+                   random_score=random_score, scripted_score=scripted_score)
+        if "note" in summary:
+            logger.warning("%s", summary["note"])
         logger.info("finished: %s", summary)
         return summary
 

@@ -67,6 +67,7 @@ class Tour:
     breaks: np.ndarray  # (T,) bool
     goals: list
     fruit: list
+    depth_images: np.ndarray | None = None  # (T, H, W) float in [0, 1], when the env renders them
 
     def __len__(self) -> int:
         return len(self.frames)
@@ -116,13 +117,15 @@ def run_tour(env: MazeEnv, steps: int, policy: TourPolicy = "random", *, seed: i
     actor = make_tour_policy(policy, env, seed)
     td = env.reset()
     rec: dict[str, list] = {k: [] for k in ("frames", "positions", "headings", "depth_classes", "rewards",
-                                            "actions", "breaks", "goals", "fruit")}
+                                            "actions", "breaks", "goals", "fruit", "depth_images")}
 
     def record(obs, action: int, reward: float, new_segment: bool) -> None:
         rec["frames"].append(obs.get(keys.PIXELS).numpy())
         rec["positions"].append(obs.get(keys.POSITION).numpy())
         rec["headings"].append(float(obs.get(keys.HEADING)))
         rec["depth_classes"].append(obs.get(keys.DEPTH_CLASS).numpy())
+        if keys.DEPTH_IMAGE in obs.keys():
+            rec["depth_images"].append(obs.get(keys.DEPTH_IMAGE)[..., 0].numpy())
         rec["rewards"].append(reward)
         rec["actions"].append(action)
         rec["breaks"].append(new_segment)
@@ -142,8 +145,9 @@ def run_tour(env: MazeEnv, steps: int, policy: TourPolicy = "random", *, seed: i
         else:
             td = out
             record(td, action, reward, bool(out.get(keys.RESPAWNED)))
-    arrays = {k: np.asarray(v) for k, v in rec.items() if k not in ("goals", "fruit")}
-    return Tour(**arrays, goals=rec["goals"], fruit=rec["fruit"])
+    arrays = {k: np.asarray(v) for k, v in rec.items() if k not in ("goals", "fruit", "depth_images")}
+    depth_images = np.asarray(rec["depth_images"]) if rec["depth_images"] else None
+    return Tour(**arrays, goals=rec["goals"], fruit=rec["fruit"], depth_images=depth_images)
 
 
 def depth_colormap() -> tuple[ListedColormap, BoundaryNorm]:
@@ -159,18 +163,33 @@ def strip_indices(n_steps: int, n_frames: int) -> np.ndarray:
     return np.unique(np.linspace(0, n_steps - 1, min(n_frames, n_steps)).round().astype(int))
 
 
-def strip_figsize(n_frames: int, aspect: float) -> tuple[float, float]:
-    """Figure size in inches of ``save_strip`` (the PNG is this times ``STRIP_DPI``); ``aspect`` = H / W."""
+def strip_figsize(n_frames: int, aspect: float, *, panel_in: float = STRIP_PANEL_IN) -> tuple[float, float]:
+    """Figure size in inches of ``save_strip`` (the PNG is this times ``STRIP_DPI``); ``aspect`` = H / W of a panel."""
     # 0.85: the panels' drawn width after margins and spacing, so rows sit without gaps.
-    return round(n_frames * STRIP_PANEL_IN + 1.0, 2), round(0.85 * STRIP_PANEL_IN * (aspect + 0.25 + 0.1) + 0.8, 2)
+    return round(n_frames * panel_in + 1.0, 2), round(0.85 * panel_in * (aspect + 0.25 + 0.1) + 0.8, 2)
+
+
+def depth_image_rgb(depth: np.ndarray) -> np.ndarray:
+    """A ``(H, W)`` depth image in [0, 1] as uint8 RGB, in the depth classes' colours (near dark, far bright)."""
+    import matplotlib
+
+    return (matplotlib.colormaps["viridis"](depth)[..., :3] * 255).astype(np.uint8)
 
 
 def save_strip(path: str | Path, tour: Tour, n_frames: int = 8, *, title: str | None = None) -> Path:
-    """Write ``n_frames`` first-person frames along ``tour``, each above its depth classes."""
+    """Write ``n_frames`` first-person frames along ``tour``, each above its depth classes.
+
+    When the tour holds depth images (an env made with ``depth_image=True``, as
+    ``navrl-view`` makes it), each frame has its depth image beside it.
+    """
     idx = strip_indices(len(tour), n_frames)
     h, w = tour.frames.shape[1:3]
     d_rows, d_cols = tour.depth_classes.shape[1:]
-    fig = Figure(figsize=strip_figsize(len(idx), h / w), dpi=STRIP_DPI)
+    paired = tour.depth_images is not None
+    if paired:
+        w *= 2
+    fig = Figure(figsize=strip_figsize(len(idx), h / w, panel_in=STRIP_PANEL_IN * (2 if paired else 1)),
+                 dpi=STRIP_DPI)
     FigureCanvasAgg(fig)
     grid = fig.add_gridspec(2, len(idx) + 1, height_ratios=(h / w, d_rows / d_cols),
                             width_ratios=(*[1.0] * len(idx), 0.08), left=0.02, right=0.93, top=0.80,
@@ -179,7 +198,10 @@ def save_strip(path: str | Path, tour: Tour, n_frames: int = 8, *, title: str | 
     image = None
     for j, t in enumerate(idx):
         ax = fig.add_subplot(grid[0, j])
-        ax.imshow(tour.frames[t], interpolation="nearest")
+        view = tour.frames[t]
+        if paired:
+            view = np.concatenate([view, depth_image_rgb(tour.depth_images[t])], axis=1)
+        ax.imshow(view, interpolation="nearest")
         action = ACTION_NAMES[tour.actions[t]] if tour.actions[t] >= 0 else "reset"
         ax.set_title(f"t={t}\n{action}", fontsize=7)
         ax.set_axis_off()
@@ -191,7 +213,9 @@ def save_strip(path: str | Path, tour: Tour, n_frames: int = 8, *, title: str | 
     bar = fig.colorbar(image, cax=cax, ticks=range(N_DEPTH_CLASSES))
     bar.set_label("depth class (0 near, 7 far)", fontsize=7)
     bar.ax.tick_params(labelsize=6)
-    fig.suptitle(title or "first-person views (top) and their 4 x 16 depth classes (below)", fontsize=9)
+    default = ("first-person views with their depth images (top) and their 4 x 16 depth classes (below)" if paired
+               else "first-person views (top) and their 4 x 16 depth classes (below)")
+    fig.suptitle(title or default, fontsize=9)
     path = Path(path)
     fig.savefig(path, dpi=STRIP_DPI)
     return path
