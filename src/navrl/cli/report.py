@@ -81,19 +81,17 @@ def human_scores(given: dict[str, float | Path], folder: Path | None) -> dict[st
     """Scores per maze: every maze recorded under ``folder`` (when it exists), then ``--human`` on top."""
     from navrl.play.record import human_reference, human_references
 
-    refs = human_references(folder) if folder is not None and folder.exists() else {}
+    recorded = human_references(folder) if folder is not None and folder.exists() else {}
     for maze, value in given.items():
         if isinstance(value, Path):
-            ref = human_reference(value, maze)
-            if ref is None:
+            recorded[maze] = human_reference(value, maze)
+            if recorded[maze] is None:
                 raise ValueError(f"--human {maze}={value}: no complete navrl-play episode on {maze} there")
-            refs[maze] = ref
-        else:
-            refs[maze] = {"score": value, "episodes": None, "files": []}
-    for maze, ref in refs.items():
-        if ref["episodes"]:
-            log.info("human reference on %s: %.2f over %d episodes", maze, ref["score"], ref["episodes"])
-    return {maze: ref["score"] for maze, ref in refs.items()}
+    for maze, ref in recorded.items():
+        log.info("human reference on %s: %.2f over %d episodes", maze, ref["score"], ref["episodes"])
+    scores = {maze: ref["score"] for maze, ref in recorded.items()}
+    scores.update({maze: value for maze, value in given.items() if not isinstance(value, Path)})
+    return scores
 
 
 if __name__ == "__main__":

@@ -94,6 +94,13 @@ def save_checkpoint(path: str | Path, *, agent: torch.nn.Module, optimizer: torc
     return path
 
 
+def with_defaults(values: dict[str, Any], cls: type) -> dict[str, Any]:
+    """``values`` with every field of dataclass ``cls`` it lacks at its default (a setting added since it was saved)."""
+    missing = {f.name: f.default for f in dataclasses.fields(cls)
+               if f.name not in values and f.default is not dataclasses.MISSING}
+    return {**missing, **values}
+
+
 def load_checkpoint(path: str | Path, *, agent: torch.nn.Module | None = None) -> dict[str, Any]:
     """Reads a checkpoint with ``torch.load(weights_only=True)`` and checks it belongs to ``agent``.
 
@@ -116,10 +123,7 @@ def load_checkpoint(path: str | Path, *, agent: torch.nn.Module | None = None) -
         name = getattr(agent, "name", type(agent).__name__)
         config_obj = getattr(agent, "config", None)
         config = dataclasses.asdict(config_obj) if dataclasses.is_dataclass(config_obj) else {}
-        # A field added to the config since the checkpoint was written reads as its default.
-        defaults = {f.name: f.default for f in dataclasses.fields(config_obj)
-                    if f.default is not dataclasses.MISSING} if config else {}
-        saved = {**{k: v for k, v in defaults.items() if k not in payload["agent_config"]}, **payload["agent_config"]}
+        saved = with_defaults(payload["agent_config"], type(config_obj)) if config else payload["agent_config"]
         if payload["agent"] != name or _normalise(saved) != _normalise(config):
             raise CheckpointError(
                 f"{path} was written for agent {payload['agent']!r} ({payload['agent_config']}), "

@@ -36,6 +36,7 @@ from navrl.train.checkpoint import (
     load_checkpoint,
     save_checkpoint,
     set_rng_state,
+    with_defaults,
 )
 from navrl.train.config import TrainConfig
 from navrl.train.curve import LearningCurve, write_summary
@@ -79,8 +80,6 @@ def make_worker_env(maze: str, seed: int, env_kwargs: dict[str, Any], transform:
 
 #: Settings a resumed run must share with the run it continues (the curve and the weights depend on them).
 RESUME_KEYS = ("maze", "agent", "trainer", "optimizer", "aux_update", "curve_window")
-#: What a setting a run's saved config lacks (written before the setting existed) was.
-_DEFAULTS = {f.name: f.default for f in dataclasses.fields(TrainConfig) if f.default is not dataclasses.MISSING}
 
 
 def _resolved(key: str, value: Any) -> Any:
@@ -183,7 +182,7 @@ class Run:
         if not saved:
             return
         now = json.loads(json.dumps(self.cfg.to_dict(), default=str))
-        saved = {**{k: v for k, v in _DEFAULTS.items() if k not in saved}, **saved}
+        saved = with_defaults(saved, TrainConfig)  # settings added since the run was saved read as defaults
         differ = [k for k in RESUME_KEYS if _resolved(k, saved.get(k)) != _resolved(k, now.get(k))]
         if differ:
             detail = "; ".join(f"{k}: {saved.get(k)!r} in the run, {now.get(k)!r} now" for k in differ)
