@@ -1,8 +1,8 @@
 # @package _global_
 # batched: synchronous A2C-style training, TorchRL MultiSyncCollector, one learner
 # (docs/training.md). Budgets in agent steps; env steps = 4 x. The file also sets
-# the entropy weight that goes with this optimiser (the loss block's only
-# trainer-dependent value).
+# the loss weights that go with this optimiser (the loss block's only
+# trainer-dependent values).
 trainer:
   name: batched
   total_steps: 150000
@@ -16,10 +16,11 @@ trainer:
   loss_scale: chunk_sum  # sum the loss over the chunk's steps, as A3C does
   num_workers: 2         # collector processes; null = CPU count
   envs_per_worker: 8     # rows = num_workers x envs_per_worker; one batched env (and policy call) per worker
-  collector: sync        # sync (on-policy) or async
+  collector: sync        # sync (on-policy, repeatable) or async (overlaps collection and update; docs/performance.md)
   aux_update: joint      # joint: one step on RL + auxiliary losses; separate: a step each, own optimisers
   checkpoint_every: 25000
   log_every: 10
   device: cpu            # the learner: cpu, cuda, cuda:N or auto (CUDA when present); workers act on the CPU
 loss:
   entropy_coeff: 1e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour
+  beta_d2: 0.1           # ours, below the paper's {1, 3.33, 10}: learned hidden_goal far better (docs/training.md)

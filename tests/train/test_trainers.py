@@ -151,3 +151,35 @@ def test_separate_auxiliary_updates_keep_two_optimisers_and_resume(tmp_path) -> 
     assert resumed["updates"] == 3
     with pytest.raises(Exception, match="aux_update"):
         train(_config("batched", 320, optimizer="adam"), tmp_path)  # another update rule: not the same run
+
+
+def test_async_collection_updates_on_every_workers_rows(tmp_path, monkeypatch) -> None:
+    import navrl.train.batched as batched
+
+    shapes = []
+    update = batched._update
+
+    def recording(run, cfg, data, *args):
+        shapes.append(tuple(data.shape))
+        return update(run, cfg, data, *args)
+
+    monkeypatch.setattr(batched, "_update", recording)
+    summary = train(_config("batched", 240, optimizer="adam", collector="async"), tmp_path)
+    # 2 workers x 2 envs: each update has 4 rows of 20 steps, from two deliveries.
+    assert shapes and set(shapes) == {(4, 20)}
+    assert summary["agent_steps"] == 80 * len(shapes) >= 240 and summary["updates"] == len(shapes)
+    resumed = train(_config("batched", 400, optimizer="adam", collector="async"), tmp_path)
+    assert resumed["agent_steps"] >= 400 and resumed["updates"] > summary["updates"]
+
+
+def test_batches_merge_deliveries_in_order() -> None:
+    from navrl.train.batched import _batches
+    from tensordict import TensorDict
+
+    yields = [TensorDict({"x": torch.arange(6) + 10 * i}, [6]) for i in range(5)]
+    merged = list(_batches(iter(yields), 3, 2))
+    assert len(merged) == 2  # the fifth delivery waits for a partner
+    assert merged[0]["x"].tolist() == [[0, 1, 2], [3, 4, 5], [10, 11, 12], [13, 14, 15]]
+    assert merged[1]["x"][0].tolist() == [20, 21, 22]
+    single = list(_batches(iter(yields[:2]), 3, 1))
+    assert [b.shape for b in single] == [torch.Size([2, 3])] * 2

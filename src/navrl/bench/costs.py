@@ -44,6 +44,23 @@ def _median_seconds(fn, repeats: int) -> float:
     return statistics.median(times)
 
 
+def training_batch(cfg: TrainConfig, agent: Any, rows: int) -> Any:
+    """A ``[rows, chunk_len]`` batch that ``agent.actor`` collected on ``cfg``'s maze, as a trainer's update sees one.
+
+    The second chunk of one collector: recurrent state and episodes already under way.
+    """
+    T = cfg.chunk_len
+    env = make_train_env(cfg.maze.name, 0, cfg.env_kwargs(), agent.make_transform(),
+                         num_envs=rows if rows > 1 else None)
+    collector = Collector(env, agent.actor, frames_per_batch=rows * T, total_frames=-1, split_trajs=False)
+    try:
+        batches = iter(collector)
+        next(batches)
+        return next(batches).reshape(rows, T)
+    finally:
+        collector.shutdown()
+
+
 def part_costs(cfg: TrainConfig, *, env_agent_steps_per_s: float, repeats: int = 20) -> dict[str, Any]:
     """Core-ms per agent step of acting and learning for ``cfg``'s trainer, beside the env's.
 
@@ -67,13 +84,7 @@ def part_costs(cfg: TrainConfig, *, env_agent_steps_per_s: float, repeats: int =
         probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.env_kwargs())  # specs only: never stepped
         agent = make_agent(cfg.agent.name, probe, **cfg.agent.options)
         probe.close()
-        env = make_train_env(cfg.maze.name, 0, cfg.env_kwargs(), agent.make_transform(),
-                             num_envs=rows if rows > 1 else None)
-        collector = Collector(env, agent.actor, frames_per_batch=rows * T, total_frames=-1, split_trajs=False)
-        batches = iter(collector)
-        next(batches)
-        data = next(batches).reshape(rows, T)  # past the first chunk: recurrent state and episodes under way
-        collector.shutdown()
+        data = training_batch(cfg, agent, rows)
         steps = data[:per_worker, T // 2].select(*agent.actor.in_keys).clone()
         with torch.no_grad():
             acting_s = _median_seconds(lambda: agent.actor(steps.clone()), repeats)

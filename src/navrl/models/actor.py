@@ -100,7 +100,9 @@ class Actor(TensorDictModuleBase):
         if interaction_type() in (InteractionType.DETERMINISTIC, InteractionType.MODE):
             action = logits.argmax(-1)
         else:
-            action = torch.distributions.Categorical(logits=logits).sample()
+            # Categorical(logits=logits).sample(), the same draw from the same random
+            # state, without building the distribution (about 35 us a call here).
+            action = torch.multinomial(torch.softmax(logits, -1), 1, True).squeeze(-1)
         tensordict.set(keys.ACTION, action.reshape(batch))
         for key, value in zip(self.out_keys[1:], states):
             tensordict.set(key, value.reshape(*batch, *value.shape[1:]))

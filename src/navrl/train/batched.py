@@ -12,6 +12,14 @@ boundaries and is zeroed by the primer at a reset, where ``InitTracker`` marks
 same composed loss as A3C: one update per batch, the gradient norm clipped, the
 optimiser's learning rate annealed linearly to zero.
 
+With ``collector="async"`` (TorchRL's ``MultiAsyncCollector``) each worker starts
+its next chunk as soon as it has delivered one, so collection runs while the
+learner updates. An update still takes ``num_workers`` deliveries (the same
+``[rows, chunk_len]`` batch as ``sync``). The workers apply new weights between two
+policy calls, so the chunks an update learns from were collected partly by the
+learner's current policy and partly by the one before it (one update of lag at
+most); ``sync`` chunks are all the current policy's.
+
 With ``device`` other than the CPU the learner is a copy of the agent on that
 device: each batch moves there for the update, and the new parameters are copied
 back into the CPU agent whose shared weights the collector workers act with.
@@ -78,9 +86,9 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
             # collector's workers wait while the learner updates, so the update may use every core.
             threads = (os.cpu_count() or 1) if cfg.collector == "sync" else torch.get_num_threads()
             try:
-                for data in collector:
+                for data in _batches(collector, T, 1 if cfg.collector == "sync" else resolve_workers(cfg.num_workers)):
                     with _threads(threads):
-                        _update(run, cfg, data.reshape(-1, T).to(device), loss, optimizer, params, scale)
+                        _update(run, cfg, data.to(device), loss, optimizer, params, scale)
                     if run.done or run.stop.requested:
                         break  # (Slurm's SIGTERM may have killed the workers: no weights to send them)
                     if _a_worker_died(collector):  # else the weight update would wait for its acknowledgement
@@ -104,6 +112,16 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     if run.stop.requested:
         raise run.interrupted()
     return run.finish()
+
+
+def _batches(collector: Any, T: int, deliveries: int) -> Iterator[Any]:
+    """The collector's output as ``[rows, T]`` batches, ``deliveries`` of its yields to a batch."""
+    pending = []
+    for data in collector:
+        pending.append(data.reshape(-1, T))
+        if len(pending) == deliveries:
+            yield pending[0] if deliveries == 1 else torch.cat(pending, 0)
+            pending = []
 
 
 def _update(run: Run, cfg: TrainConfig, data: Any, loss: Any, optimizer: torch.optim.Optimizer,

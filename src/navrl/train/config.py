@@ -69,7 +69,9 @@ class TrainConfig:
         envs_per_worker: envs stepped together by one collector process (batched only).
         optimizer: ``"rmsprop"`` (A3C's shared RMSProp) or ``"adam"`` (torch's Adam,
             batched only; ``rmsprop_eps`` is then Adam's epsilon).
-        collector: ``"sync"`` (``MultiSyncCollector``, on-policy) or ``"async"`` (batched only).
+        collector: ``"sync"`` (``MultiSyncCollector``, on-policy) or ``"async"``
+            (``MultiAsyncCollector``: collection overlaps the update, whose chunks the
+            policy one update behind collected; batched only).
         aux_update: ``"joint"`` steps the optimiser once on the sum of the RL and auxiliary
             losses; ``"separate"`` (batched only) takes one step on the RL loss and another,
             with an optimiser of its own, on the auxiliary losses, as the paper's workers
