@@ -1,5 +1,5 @@
 # @package _global_
-# batched: synchronous A2C-style training, TorchRL MultiSyncCollector, one learner
+# batched: A2C-style training, TorchRL multi-process collectors (async by default), one learner
 # (docs/training.md). Budgets in agent steps; env steps = 4 x. The file also sets
 # the loss weights that go with this optimiser (the loss block's only
 # trainer-dependent values).
@@ -16,7 +16,7 @@ trainer:
   loss_scale: chunk_sum  # sum the loss over the chunk's steps, as A3C does
   num_workers: 2         # collector processes; null = CPU count
   envs_per_worker: 8     # rows = num_workers x envs_per_worker; one batched env (and policy call) per worker
-  collector: sync        # sync (on-policy, repeatable) or async (overlaps collection and update; docs/performance.md)
+  collector: async       # async: collection overlaps the update (one update of lag); sync: on-policy, repeatable
   aux_update: joint      # joint: one step on RL + auxiliary losses; separate: a step each, own optimisers
   checkpoint_every: 25000
   log_every: 10

@@ -1,7 +1,7 @@
 """The ``batched`` trainer: many envs, TorchRL's multi-process collector, one learner (SPEC section 4).
 
 The synchronous counterpart of A3C (A2C): ``num_workers`` collector processes,
-each stepping ``envs_per_worker`` envs in a ``SerialEnv``, deliver
+each stepping ``envs_per_worker`` worlds as one ``BatchedMazeEnv``, deliver
 ``rows = num_workers * envs_per_worker`` non-overlapping chunks of
 ``chunk_len`` steps per batch (``frames_per_batch = rows * chunk_len``,
 ``split_trajs=False``). The collector keeps each env's TensorDict between
@@ -254,8 +254,8 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
         frames_per_batch=(workers if sync else 1) * per_worker * T,
         total_frames=-1,
         split_trajs=False,
-        # Workers keep a private copy and see new weights at update_policy_weights_(),
-        # so a chunk is collected by one version of the policy.
+        # Workers keep a private copy and take new weights at update_policy_weights_()
+        # between two policy calls: each call reads one whole version (sync: one per chunk).
         weight_sync_schemes={"policy": SharedMemWeightSyncScheme(atomic=True)},
         **kwargs,
     )
