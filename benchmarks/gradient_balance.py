@@ -3,7 +3,7 @@
 ``python benchmarks/gradient_balance.py RUN_DIR [--batches 3]`` loads a run's checkpoint
 (or a fresh agent with ``RUN_DIR`` = ``init`` and ``--maze``/``--agent``), collects
 training batches as the ``batched`` trainer does, and prints, per batch, the gradient
-norm of the RL loss (policy, value and entropy terms) and of each auxiliary loss on the
+norm of the RL loss (policy, value and entropy terms together) and of each loss term alone on the
 encoder, the core (LSTMs), the heads. Under one Adam, whose step is normalised per
 parameter by the running size of the summed gradient, a term whose gradient on a shared
 part is k times larger gets about k times more of that part's update.
@@ -61,9 +61,8 @@ def main() -> None:
             out = loss(batch.reshape(-1, cfg.chunk_len))
             values = {k: round(float(v.detach()), 4) for k, v in out.items() if k.startswith("loss_")}
             report = {"batch": i, "losses": values, "rl": norms(agent, sum(out[k] for k in RL_TERMS))}
-            for k in values:
-                if k not in RL_TERMS:
-                    report[k] = norms(agent, out[k])
+            for k in values:  # each term alone, the RL ones too (is the policy term drowned by the entropy bonus?)
+                report[k] = norms(agent, out[k])
             print(json.dumps(report))
     finally:
         collector.shutdown()

@@ -14,11 +14,10 @@ defaults:
 seed: 0
 curve_window: 12500    # agent steps per learning-curve point (5e4 env steps)
 progress: true
-loss:                  # navrl.objectives.make_loss keywords; entropy_coeff comes with the trainer
+loss:                  # navrl.objectives.make_loss keywords; entropy_coeff and beta_d2 come with the trainer
   gamma: 0.99
   critic_coeff: 0.5
   beta_d1: 3.33        # {3.33, 10, 33}
-  beta_d2: 1.0         # {1, 3.33, 10}
   beta_l: 1.0          # {1, 3.33, 10}
   beta_r: 1.0
   truncation: cut

@@ -1,7 +1,7 @@
 # @package _global_
 # a3c: the paper's asynchronous trainer, Hogwild workers with shared RMSProp
 # (docs/training.md). Budgets in agent steps; env steps = 4 x. The file also sets
-# the entropy weight that goes with this optimiser.
+# the loss weights that go with this optimiser.
 trainer:
   name: a3c
   total_steps: 100000
@@ -22,3 +22,4 @@ trainer:
   device: cpu            # Hogwild workers share CPU memory: cpu only
 loss:
   entropy_coeff: 5e-4    # paper's range [1e-4, 1e-3]
+  beta_d2: 1.0           # paper's {1, 3.33, 10}

@@ -56,9 +56,10 @@ def test_defaults_and_overrides(hydra_conf) -> None:
     assert cfg.envs_per_worker == 8
     assert isinstance(cfg.lr, float) and cfg.rmsprop_eps == 1e-5 and cfg.optimizer == "adam"
     assert cfg.loss["entropy_coeff"] == 1e-2  # set by the trainer group
+    assert _train_config([]).loss["beta_d2"] == 0.1  # the trainer's, not overridden by config.yaml's loss block
     a3c = _train_config(["trainer=a3c"])
     assert (a3c.chunk_len, a3c.lr, a3c.rmsprop_eps, a3c.num_workers) == (50, 2e-4, 0.1, None)
-    assert a3c.optimizer == "rmsprop" and a3c.loss["entropy_coeff"] == 5e-4
+    assert a3c.optimizer == "rmsprop" and a3c.loss["entropy_coeff"] == 5e-4 and a3c.loss["beta_d2"] == 1.0
     assert _train_config(["trainer=a3c", "loss.entropy_coeff=1e-3"]).loss["entropy_coeff"] == 1e-3
     proc = _train_config(["maze=procedural"])
     assert proc.maze.kwargs()["size"] == (5, 10)
