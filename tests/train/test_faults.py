@@ -247,12 +247,14 @@ def test_sigint_in_process_raises_training_interrupted_with_a_checkpoint(tmp_pat
             time.sleep(0.05)
         os.kill(os.getpid(), signal.SIGINT)
 
+    # Python's default_int_handler, or SIG_IGN where the suite was started in the background
+    before = signal.getsignal(signal.SIGINT)
     threading.Thread(target=interrupt, daemon=True).start()
     with pytest.raises(TrainingInterrupted) as info:
         train(_config("batched", 100_000), tmp_path)
     assert info.value.code == 128 + signal.SIGINT and info.value.checkpoint == checkpoint_path(tmp_path)
     assert load_checkpoint(info.value.checkpoint)["counters"]["agent_steps"] == info.value.agent_steps >= 100
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handlers restored
+    assert signal.getsignal(signal.SIGINT) is before  # handlers restored
 
 
 # ---------------------------------------------------------------- disk
