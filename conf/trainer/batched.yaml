@@ -22,5 +22,6 @@ trainer:
   log_every: 10
   device: cpu            # the learner: cpu, cuda, cuda:N or auto (CUDA when present); workers act on the CPU
 loss:
-  entropy_coeff: 1e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour
+  entropy_coeff: 1e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour;
+                         # on static_small 3e-3 (and anneal_lr: false) learned where 1e-2 did not (docs/training.md)
   beta_d2: 0.1           # ours, below the paper's {1, 3.33, 10}: learned hidden_goal far better (docs/training.md)
