@@ -49,12 +49,6 @@ def part_norms(grads: dict[str, torch.Tensor]) -> dict[str, float]:
     return out
 
 
-def accumulate(total: dict[str, torch.Tensor], grads: dict[str, torch.Tensor]) -> None:
-    """Adds ``grads`` into ``total`` in place."""
-    for n, g in grads.items():
-        total[n] = total[n] + g if n in total else g
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir", help="a navrl-train run directory, or 'init' for a fresh agent")
@@ -75,8 +69,8 @@ def main() -> None:
         agent.load_state_dict(load_checkpoint(checkpoint_path(args.run_dir), agent=agent)["model"])
     loss = make_loss(agent, **cfg.loss)
     collector = make_collector(cfg, agent)
-    sums: dict[str, dict[str, torch.Tensor]] = {}   # term -> summed gradient over the batches
-    norm_sums: dict[str, dict[str, float]] = {}     # term -> part -> summed per-batch norm
+    sums: dict[str, dict[str, torch.Tensor]] = {}   # term -> parameter -> gradient summed over the batches
+    reports = []
     try:
         for i, batch in zip(range(args.batches), collector):
             out = loss(batch.reshape(-1, cfg.chunk_len))
@@ -87,18 +81,19 @@ def main() -> None:
             for name, term in terms.items():
                 grads = gradients(agent, term)
                 report[name] = part_norms(grads)
-                accumulate(sums.setdefault(name, {}), grads)
-                for part, v in report[name].items():
-                    norm_sums.setdefault(name, {}).setdefault(part, 0.0)
-                    norm_sums[name][part] += v
+                total = sums.setdefault(name, {})
+                for n, g in grads.items():
+                    total[n] = total[n] + g if n in total else g
+            reports.append(report)
             print(json.dumps(report))
     finally:
         collector.shutdown()
-    batches = i + 1
+    batches = len(reports)
     mean = {}
     for name, total in sums.items():
         of_mean = part_norms({n: g / batches for n, g in total.items()})
-        mean[name] = {part: {"norm_of_mean": v, "mean_norm": round(norm_sums[name][part] / batches, 4)}
+        mean[name] = {part: {"norm_of_mean": v,
+                             "mean_norm": round(sum(r[name][part] for r in reports) / batches, 4)}
                       for part, v in of_mean.items() if v}
     print(json.dumps({"mean over batches": batches, **mean}))
 
