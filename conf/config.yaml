@@ -9,6 +9,8 @@ defaults:
   # override of the trainer wins over trainer above and loses to the command line.
   - sweep: none
   - agent: nav_a3c_d2
+  # experiment: a named, documented set of the choices above (conf/experiment/)
+  - experiment: none
   - _self_
 
 seed: 0

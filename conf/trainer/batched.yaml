@@ -23,5 +23,6 @@ trainer:
   device: cpu            # the learner: cpu, cuda, cuda:N or auto (CUDA when present); workers act on the CPU
 loss:
   entropy_coeff: 1e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour;
-                         # on static_small 3e-3 (and anneal_lr: false) learned where 1e-2 did not (docs/training.md)
+                         # on static_small 3e-3 (and anneal_lr: false) learned where 1e-2 did not, and did
+                         # worse on tiny: experiment=static1 sets them (docs/training.md)
   beta_d2: 0.1           # ours, below the paper's {1, 3.33, 10}: learned hidden_goal far better (docs/training.md)

@@ -65,6 +65,18 @@ def test_defaults_and_overrides(hydra_conf) -> None:
     assert proc.maze.kwargs()["size"] == (5, 10)
 
 
+def test_experiment_static1_sets_what_learned_static_small(hydra_conf) -> None:
+    cfg = _train_config(["experiment=static1"])
+    assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == ("static_small", "nav_a3c_d2", "batched")
+    assert (cfg.total_steps, cfg.anneal_lr, cfg.loss["entropy_coeff"], cfg.loss["beta_d2"]) == (3_000_000, False, 3e-3, 0.1)
+    # the command line still wins, over the experiment's values and its group choices
+    nav = _train_config(["experiment=static1", "agent=nav_a3c", "trainer.total_steps=100", "maze=tiny"])
+    assert (nav.maze.name, nav.agent.name, nav.total_steps, nav.loss["entropy_coeff"]) == ("tiny", "nav_a3c", 100, 3e-3)
+    assert _train_config(["experiment=static1", "loss.entropy_coeff=1e-2"]).loss["entropy_coeff"] == 1e-2
+    default = _train_config([])
+    assert (default.anneal_lr, default.loss["entropy_coeff"]) == (True, 1e-2)  # no experiment: batched's defaults
+
+
 def test_wrong_group_value_lists_choices(hydra_conf) -> None:
     with pytest.raises(ConfigCompositionException, match="nav_a3c_d2"):
         compose(config_name="config", overrides=["agent=nav_a3c_dd"])
