@@ -12,6 +12,8 @@ final score, wall time and curve) and ``learning.png`` (the curves against the r
 and scripted returns). A call that runs a subset merges its runs into the file
 (replacing runs of the same agent and seed), so a table can be built over several
 sittings; a run cut short resumes from its checkpoint when the call is repeated.
+The paper's reward-clipped "*" agents: ``--agents nav_a3c agent.options.reward_clip=true``
+(labelled ``nav_a3c*`` in ``learning.json``, run directory ``nav_a3c-clip-seedS``).
 Budgets: at about 1000 agent steps/s here (84 x 84), a run of 150k agent steps takes
 about 2.5 minutes.
 """
@@ -33,6 +35,7 @@ import torch  # noqa: E402
 import navrl  # noqa: E402
 from navrl import keys  # noqa: E402
 from navrl.envs.controller import run_episode  # noqa: E402
+from navrl.report.names import agent_label  # noqa: E402
 from navrl.train import TrainConfig, compose, train  # noqa: E402
 
 AGENTS = ("nav_a3c_d2", "nav_a3c", "ff_a3c")
@@ -62,6 +65,12 @@ def train_config(agent: str, seed: int, overrides: list[str]) -> TrainConfig:
     return compose([f"agent={agent}", f"seed={seed}", "progress=false", *overrides])
 
 
+def run_name(cfg: TrainConfig) -> tuple[str, str]:
+    """The run's label in ``learning.json`` (the paper's ``*`` when it clips rewards) and its directory."""
+    label = agent_label(cfg.agent.name, cfg.agent.options)
+    return label, f"{label.replace('*', '-clip')}-seed{cfg.seed}"
+
+
 def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] = (0, 1),
         overrides: tuple[str, ...] = ("maze=tiny", "trainer=batched")) -> dict:
     out.mkdir(parents=True, exist_ok=True)
@@ -80,12 +89,13 @@ def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] =
     for agent in agents:
         for seed in seeds:
             cfg = train_config(agent, seed, list(overrides))
-            run_dir = out / f"{agent}-seed{seed}"
+            label, name = run_name(cfg)
+            run_dir = out / name
             summary = train(cfg, run_dir)
             with (run_dir / "curve.csv").open() as f:
                 curve = [(int(r["agent_steps"]), float(r["mean_return"])) for r in csv.DictReader(f)]
-            result["runs"] = [r for r in result["runs"] if (r["agent"], r["seed"]) != (agent, seed)]
-            result["runs"].append({"agent": agent, "seed": seed, "auc": summary["auc"],
+            result["runs"] = [r for r in result["runs"] if (r["agent"], r["seed"]) != (label, seed)]
+            result["runs"].append({"agent": label, "seed": seed, "auc": summary["auc"],
                                    "final_score": summary["final_score"], "wall_s": summary["wall_s"],
                                    "overrides": list(overrides), "curve": curve})
             # after every run, so an interrupted benchmark keeps what it measured (rerunning resumes)
@@ -100,7 +110,8 @@ def plot(result: dict, path: Path) -> None:
     for r in result["runs"]:
         xs, ys = zip(*r["curve"]) if r["curve"] else ((), ())
         auc = "n/a" if r["auc"] is None or math.isnan(r["auc"]) else f"{r['auc']:.1f}"
-        ax.plot(xs, ys, color=colours.get(r["agent"], "grey"), alpha=0.8,
+        ax.plot(xs, ys, color=colours.get(r["agent"].rstrip("*"), "grey"), alpha=0.8,
+                linestyle="--" if r["agent"].endswith("*") else "-",
                 label=f"{r['agent']} seed {r['seed']} (AUC {auc})")
     ax.axhline(result["random_return"], color="black", linestyle="--", label="uniform random")
     if "scripted_return" in result:

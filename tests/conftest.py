@@ -8,7 +8,10 @@ model and loss tests do not need MuJoCo. It is to be replaced by
 
 from __future__ import annotations
 
+import importlib.util
 from collections.abc import Callable
+from pathlib import Path
+from types import ModuleType
 
 import pytest
 import torch
@@ -129,3 +132,13 @@ def fake_env(request: pytest.FixtureRequest) -> FakeMazeEnv:
     """The fake env at a square and a non-square resolution."""
     width, height = request.param
     return FakeMazeEnv(width=width, height=height)
+
+
+@pytest.fixture(scope="session")
+def learning_benchmark() -> ModuleType:
+    """``benchmarks/learning.py`` imported as a module (it is a script, not part of the package)."""
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / "learning.py"
+    spec = importlib.util.spec_from_file_location("learning", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

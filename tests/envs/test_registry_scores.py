@@ -2,21 +2,11 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
+from types import ModuleType
 
 import pytest
 
 from navrl.envs.registry import MAZES, known_scores
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _learning_benchmark():
-    spec = importlib.util.spec_from_file_location("learning", ROOT / "benchmarks" / "learning.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def test_every_registered_maze_has_its_references() -> None:
@@ -29,8 +19,8 @@ def test_every_registered_maze_has_its_references() -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("maze", ["tiny", "hidden_goal"])
-def test_registered_references_are_measured(maze: str) -> None:
-    bench = _learning_benchmark()
+def test_registered_references_are_measured(maze: str, learning_benchmark: ModuleType) -> None:
+    bench = learning_benchmark
     random_score, scripted_score = known_scores(maze)
     assert bench.random_return(maze, 40) == pytest.approx(random_score, abs=0.01)
     assert bench.scripted_return(maze, 10) == pytest.approx(scripted_score, abs=0.1)
