@@ -46,6 +46,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--human-dir", type=Path, default=Path("runs/human"),
                         help="navrl-play recordings for every maze without --human (default runs/human; "
                              "skipped when missing)")
+    parser.add_argument("--takeoff-factor", type=float, default=5.0,
+                        help="runs.csv's takeoff_steps: the first agent step at which the curve's 50k-step "
+                             "trailing mean reaches this multiple of the maze's random score (default 5)")
     parser.add_argument("--finished-only", action="store_true", help="leave out runs still in progress")
     parser.add_argument("--formats", nargs="+", default=["png", "svg"], choices=("png", "svg", "pdf"),
                         help="figure formats (default: png svg)")
@@ -60,6 +63,8 @@ def main(argv: list[str] | None = None) -> None:
         parser.error(f"--top must be at least 1, got {args.top}")
     if args.horizon is not None and args.horizon < 1:
         parser.error(f"--horizon must be a positive number of agent steps, got {args.horizon}")
+    if not args.takeoff_factor > 0:
+        parser.error(f"--takeoff-factor must be a positive multiple of the random score, got {args.takeoff_factor}")
     logging.basicConfig(level=logging.INFO, format="%(name)s: %(levelname)s: %(message)s")
 
     from navrl.report import NoRunsError, make_report  # after argument errors: they stay instant
@@ -70,7 +75,8 @@ def main(argv: list[str] | None = None) -> None:
         parser.error(str(err))
     try:
         report = make_report(args.roots, args.out, k=args.top, horizon=args.horizon, human=human,
-                             finished_only=args.finished_only, formats=args.formats)
+                             finished_only=args.finished_only, formats=args.formats,
+                             takeoff_factor=args.takeoff_factor)
     except NoRunsError as err:
         parser.exit(2, f"navrl-report: error: {err}\n")
     sys.stdout.write(report.markdown)

@@ -3,6 +3,7 @@
 - :mod:`~navrl.report.runs`: find and read run directories (:func:`load_runs`).
 - :mod:`~navrl.report.groups`: agent x maze groups, top k by AUC, the mean curve.
 - :mod:`~navrl.report.tables`: Table 1, Table 2 and a table of every run.
+- :mod:`~navrl.report.takeoff`: the agent step at which a curve first holds 5 x random.
 - :mod:`~navrl.report.figures`: learning curves and sorted AUC.
 - :mod:`~navrl.report.make`: all of it into one directory (``navrl-report``).
 """

@@ -7,7 +7,7 @@ Writes into ``out``:
 - ``table1.md|csv``: Table 1's training columns (mean over the top k) and the
   evaluation of each group's highest-AUC run;
 - ``table2.md|csv``: mean top-k AUC, maze x agent;
-- ``runs.csv``: every run with its hyperparameters, status, AUC and rank;
+- ``runs.csv``: every run with its hyperparameters, status, AUC, take-off step and rank;
 - ``report.md``: the two tables and the figures, ready to paste into a README.
 """
 
@@ -21,6 +21,7 @@ from pathlib import Path
 from navrl.report.figures import FORMATS, maze_slug, save_figures
 from navrl.report.groups import TOP_K, Group, group_runs
 from navrl.report.runs import load_runs
+from navrl.report.takeoff import TAKEOFF_FACTOR
 from navrl.report.tables import (
     RUN_COLUMNS,
     TABLE1_COLUMNS,
@@ -52,7 +53,7 @@ class Report:
 
 def make_report(roots: Iterable[str | Path], out: str | Path, *, k: int = TOP_K, horizon: int | None = None,
                 human: Mapping[str, float] | None = None, finished_only: bool = False,
-                formats: Sequence[str] = FORMATS) -> Report:
+                formats: Sequence[str] = FORMATS, takeoff_factor: float = TAKEOFF_FACTOR) -> Report:
     """Reads every run under ``roots`` and writes the figures and tables into ``out``.
 
     Args:
@@ -63,15 +64,18 @@ def make_report(roots: Iterable[str | Path], out: str | Path, *, k: int = TOP_K,
         human: human score per maze, for Table 1's % Human.
         finished_only: leave out runs still in progress.
         formats: figure formats.
+        takeoff_factor: ``runs.csv``'s take-off is this multiple of the maze's random score.
 
     Raises:
         NoRunsError: no readable run under ``roots``.
-        ValueError: ``k`` or ``horizon`` not positive.
+        ValueError: ``k``, ``horizon`` or ``takeoff_factor`` not positive.
     """
     if k < 1:
         raise ValueError(f"k (top runs per group) must be at least 1, got {k}")
     if horizon is not None and horizon < 1:
         raise ValueError(f"horizon must be a positive number of agent steps, got {horizon}")
+    if not takeoff_factor > 0:
+        raise ValueError(f"takeoff_factor (multiple of the random score) must be positive, got {takeoff_factor}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     runs = load_runs(roots, horizon=horizon, finished_only=finished_only)
@@ -85,7 +89,7 @@ def make_report(roots: Iterable[str | Path], out: str | Path, *, k: int = TOP_K,
     rows1 = table1_rows(groups, k=k, human=human)
     agents, rows2 = table2_rows(groups, k=k)
     report.files += [
-        write_csv(out / "runs.csv", run_rows(groups), RUN_COLUMNS),
+        write_csv(out / "runs.csv", run_rows(groups, takeoff_factor=takeoff_factor), RUN_COLUMNS),
         write_csv(out / "table1.csv", rows1, TABLE1_COLUMNS),
         write_csv(out / "table2.csv", rows2, ["maze", *agents]),
     ]

@@ -24,6 +24,7 @@ from typing import Any
 from navrl.report.groups import TOP_K, Group
 from navrl.report.names import paper_name
 from navrl.report.runs import RunRecord
+from navrl.report.takeoff import TAKEOFF_FACTOR, takeoff_step, takeoff_threshold
 
 MISSING = "—"
 #: Auxiliary head (``AgentConfig`` field) -> its loss weight (``loss.*``, ``make_loss`` keyword).
@@ -34,8 +35,8 @@ TABLE1_COLUMNS = ("maze", "agent", "agent_name", "runs", "auc", "score", "pct_hu
                   "eval_goals", "eval_episodes", "eval_position_accuracy", "eval_latency_first_s",
                   "eval_latency_later_s", "eval_score", "eval_score_pct_scripted", "eval_score_pct_human",
                   "eval_loop_closure_f1")
-RUN_COLUMNS = ("maze", "agent", "rank", "status", "auc", "final_score", "agent_steps", "trainer", "seed",
-               "lr", "entropy_coeff", "chunk_len", "beta_d1", "beta_d2", "beta_l", "beta_r", "reward_clip",
+RUN_COLUMNS = ("maze", "agent", "rank", "status", "auc", "final_score", "takeoff_steps", "agent_steps", "trainer",
+               "seed", "lr", "entropy_coeff", "chunk_len", "beta_d1", "beta_d2", "beta_l", "beta_r", "reward_clip",
                "total_steps", "path", "error")
 
 
@@ -117,15 +118,21 @@ def _weights(run: RunRecord) -> dict[str, Any]:
     return {w: loss.get(w) if h in heads else None for h, w in HEAD_WEIGHTS.items()}
 
 
-def run_rows(groups: Sequence[Group]) -> list[dict[str, Any]]:
-    """Every run, ranked ones first by AUC within their group, with its hyperparameters and status."""
+def run_rows(groups: Sequence[Group], *, takeoff_factor: float = TAKEOFF_FACTOR) -> list[dict[str, Any]]:
+    """Every run, ranked ones first by AUC within their group, with its take-off step, hyperparameters and status.
+
+    ``takeoff_steps`` is :func:`navrl.report.takeoff.takeoff_step` at ``takeoff_factor`` x the maze's random score.
+    """
     rows = []
     for g in groups:
+        threshold = takeoff_threshold(g.maze, takeoff_factor)
         for rank, run in [(i + 1, r) for i, r in enumerate(g.ranked)] + [(None, r) for r in g.others]:
             c = run.config
             rows.append({
                 "maze": g.maze, "agent": g.agent, "rank": rank, "status": run.status,
-                "auc": _num(run.auc), "final_score": _num(run.final_score), "agent_steps": run.steps_done,
+                "auc": _num(run.auc), "final_score": _num(run.final_score),
+                "takeoff_steps": takeoff_step(run.agent_steps, run.mean_return, threshold),
+                "agent_steps": run.steps_done,
                 "trainer": c.get("trainer"), "seed": c.get("seed"), "lr": c.get("lr"),
                 "entropy_coeff": (c.get("loss") or {}).get("entropy_coeff"), "chunk_len": c.get("chunk_len"),
                 **_weights(run),
