@@ -17,7 +17,7 @@ from navrl.envs.registry import known_scores
 
 #: The multiple of the random score that counts as learned (issue targets: "5 x random").
 TAKEOFF_FACTOR = 5.0
-#: Agent steps of the trailing mean: four 12.5k windows, so one lucky window is not a take-off.
+#: Agent steps of the trailing mean: four 12.5k windows, so one lucky window counts for a quarter.
 TAKEOFF_SPAN = 50_000
 
 
