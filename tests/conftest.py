@@ -2,8 +2,8 @@
 
 The fake env has exactly the observation, action, reward and done specs of
 ``navrl.envs`` (random pixels and targets, episodes ending by truncation), so the
-model and loss tests do not need MuJoCo. It is to be replaced by
-``navrl.make_env("tiny", width=..., height=...)`` once that lands.
+model and loss tests do not need MuJoCo; tests of the real env use
+``navrl.make_env``.
 """
 
 from __future__ import annotations
@@ -14,6 +14,11 @@ from pathlib import Path
 from types import ModuleType
 
 import pytest
+
+if importlib.util.find_spec("torch") is None:  # the stack lives in the venv, not the system Python
+    pytest.exit("navrl's tests need its environment: run `. .venv/bin/activate && python -m pytest` "
+                "(install it first with `bash scripts/install.sh`)", returncode=4)
+
 import torch
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
