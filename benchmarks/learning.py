@@ -125,7 +125,8 @@ def plot(result: dict, path: Path) -> None:
     plt.close(fig)
 
 
-if __name__ == "__main__":
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    """The command line; navrl-train overrides may come before, between or after the options."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--maze", default="tiny")
     parser.add_argument("--steps", type=int, default=None, help="agent steps per run (default: the trainer's)")
@@ -134,7 +135,11 @@ if __name__ == "__main__":
     parser.add_argument("--seeds", default="0,1", help="comma-separated seeds")
     parser.add_argument("overrides", nargs="*", default=["trainer=batched"],
                         help="navrl-train overrides, e.g. trainer.optimizer=adam loss.entropy_coeff=1e-2")
-    args = parser.parse_args()
+    return parser.parse_intermixed_args(argv)
+
+
+if __name__ == "__main__":
+    args = parse_args()
     overrides = [f"maze={args.maze}", *args.overrides]
     if args.steps is not None:
         overrides.append(f"trainer.total_steps={args.steps}")
