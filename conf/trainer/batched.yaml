@@ -7,6 +7,8 @@ trainer:
   name: batched
   total_steps: 150000
   chunk_len: 10          # ours; paper (A3C): 50 or 75 per worker update. 16 x 10 = 160 steps per update
+                         # on hidden_goal 40 over 4 envs learned Nav A3C+D2 sooner and the baselines later:
+                         # experiment=hidden_goal sets them (docs/training.md)
   lr: 3e-4               # ours, for Adam (the paper's RMSProp range is [1e-4, 5e-4])
   anneal_lr: true
   optimizer: adam        # ours (docs/training.md, "Defaults"); rmsprop = A3C's shared RMSProp

@@ -77,6 +77,16 @@ def test_experiment_static1_sets_what_learned_static_small(hydra_conf) -> None:
     assert (default.anneal_lr, default.loss["entropy_coeff"]) == (True, 1e-2)  # no experiment: batched's defaults
 
 
+def test_experiment_hidden_goal_sets_chunks_of_40_at_the_defaults_update_size(hydra_conf) -> None:
+    cfg = _train_config(["experiment=hidden_goal"])
+    assert (cfg.maze.name, cfg.agent.name, cfg.trainer, cfg.collector) == ("hidden_goal", "nav_a3c_d2", "batched", "sync")
+    assert (cfg.total_steps, cfg.chunk_len, cfg.num_workers, cfg.envs_per_worker) == (1_000_000, 40, 2, 2)
+    assert cfg.chunk_len * cfg.num_workers * cfg.envs_per_worker == 160  # the defaults' agent steps per update
+    assert (cfg.anneal_lr, cfg.loss["entropy_coeff"], cfg.loss["beta_d2"]) == (True, 1e-2, 0.1)  # batched's
+    clipped = _train_config(["experiment=hidden_goal", "agent=ff_a3c", "agent.options.reward_clip=true"])
+    assert (clipped.agent.name, clipped.agent.options["reward_clip"], clipped.chunk_len) == ("ff_a3c", True, 40)
+
+
 def test_wrong_group_value_lists_choices(hydra_conf) -> None:
     with pytest.raises(ConfigCompositionException, match="nav_a3c_d2"):
         compose(config_name="config", overrides=["agent=nav_a3c_dd"])

@@ -1,0 +1,15 @@
+# @package _global_
+# hidden_goal: the trainer of the hidden_goal runs where the paper's order showed,
+# 1M agent steps with `trainer=batched` and chunks of 40 over 4 envs: the
+# defaults' 160 agent steps per update, the LSTMs trained through 40 steps instead of
+# 10 (docs/training.md, "Learning on hidden_goal", "The three agents with chunks of
+# 40"). The paper's baselines add agent.options.reward_clip=true.
+defaults:
+  - override /maze: hidden_goal
+  - override /trainer: batched
+
+trainer:
+  total_steps: 1000000
+  chunk_len: 40          # batched: 10
+  envs_per_worker: 2     # batched: 8; 2 workers x 2 envs x 40 steps = 160 agent steps per update
+  collector: sync        # batched: async; on-policy and repeatable, as the runs were
