@@ -30,7 +30,10 @@ def random_pose_depth(maze: str, poses: int, seed: int) -> np.ndarray:
     env = navrl.make_env(maze, seed=seed, width=16, height=16)
     env.reset()  # places the world's geoms, which the rays test against
     rng = np.random.default_rng(seed)
-    floor = env.layout.floor
+    # Cells only (in cell notation openings and corners are points on the cells' edges),
+    # the agent's centre at least its radius from the cell's edges.
+    squares = env.layout.geometry.notation == "squares"
+    floor = [(r, c) for r, c in env.layout.floor if squares or (r % 2 and c % 2)]
     margin = 0.5 - AGENT_RADIUS
     values = []
     for _ in range(poses):

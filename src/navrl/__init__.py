@@ -24,5 +24,5 @@ from navrl.models import make_agent  # noqa: E402
 # Gymnasium convention (as ale_py): importing the package registers its env ids.
 _register_envs()
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 __all__ = ["keys", "make_agent", "make_env"]

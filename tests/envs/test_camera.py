@@ -40,8 +40,10 @@ def test_culled_frames_equal_plain_frames(maze: str) -> None:
             drawn += int((~env._camera.culled(env.data)).sum())
             ahead += int((~in_view.culled(env.data)).sum())
         assert drawn <= ahead
-        if maze not in ("seek_avoid", "stairway_to_melon"):  # open arenas: little is hidden
+        if maze in ("static_small", "static_large", "hidden_goal"):
             assert drawn < 0.6 * ahead  # in mazes, occlusion culls well beyond the view wedge
+        elif maze in ("i_maze", "procedural"):  # small (5 x 7, 7 x 7 cells): less to hide
+            assert drawn < 0.9 * ahead
         assert np.array_equal(env.model.geom_group, groups)  # groups restored: depth rays rely on them
         assert CULLED_GROUP not in groups
     finally:

@@ -97,11 +97,11 @@ def test_stairway_to_melon_reaches_the_melon():
         td = env.step(controller(td)).get("next")
         rewards.append(float(td.get(keys.REWARD)))
     rewards = np.array(rewards)
-    # The melon (+10, 7 squares away behind an unavoidable lemon) beats the apples per
+    # The melon (+10, 29 squares away behind an unavoidable lemon) beats the apples per
     # square of path; each run to it costs the lemon.
-    assert (rewards == 10).sum() >= 4
+    assert (rewards == 10).sum() >= 2
     assert (rewards == -1).sum() <= (rewards == 10).sum() + 1  # one lemon per trip, the last unfinished
-    assert rewards.sum() >= 35
+    assert rewards.sum() >= 15
 
 
 def test_beats_a_uniform_random_policy_on_tiny():
@@ -144,6 +144,7 @@ def test_plans_reach_every_goal_candidate_from_every_spawn():
 
 
 LAYOUT = """\
+@square_size 1
 #######
 #P....#
 #.###.#

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from navrl.envs.geometry import WALL_THICKNESS
 from navrl.envs.layout import Layout, LayoutError, load_layout, parse_layout
 
 MAZES = Path(__file__).resolve().parents[2] / "assets" / "mazes"
@@ -116,7 +117,7 @@ def test_static_small_markers_at_known_squares():
     assert layout.goals == [(7, 17)]
     assert len(layout.spawns) == 53 and (7, 15) in layout.spawns  # 48 cells and 5 corridor squares
     assert layout.fruit[0] == (1, 6, "apple")
-    assert layout.cues == [(2, 3, 1), (4, 15, 3), (6, 10, 2), (8, 18, 4)]
+    assert layout.cues == [(2, 3, 1), (4, 15, 3), (6, 9, 2), (7, 18, 4)]  # every cue on a wall between cells
     assert len(layout.goal_candidates) == 11
     assert layout.regions[1, 1] == 1 and layout.regions[9, 19] == 5  # regions A and E
 
@@ -131,11 +132,11 @@ def test_i_maze_has_four_alcove_goals_and_a_corridor_of_apples():
     assert layout.goals == [(1, 1)]
     # Apples and spawns all lie along the central corridor.
     corridor = n_rows // 2
-    assert len(layout.fruit) == 8
+    assert len(layout.fruit) == 4  # on the openings between the corridor's cells
     assert {r for r, _, _ in layout.fruit} == {corridor}
     assert {kind for *_, kind in layout.fruit} == {"apple"}
     assert {r for r, _ in layout.spawns} == {corridor}
-    assert len(layout.spawns) == 7
+    assert len(layout.spawns) == 3
     # The four arms are mirror images; only the sparse cues tell them apart.
     walls = layout.walls
     assert np.array_equal(walls, walls[::-1]) and np.array_equal(walls, walls[:, ::-1])
@@ -200,18 +201,39 @@ def test_tiny_is_a_small_cross_with_the_goal_in_view_from_every_square():
 def test_world_and_square_round_trip(name):
     layout = maze(name)
     n_rows, n_cols = layout.shape
+    geo = layout.geometry
+    inner = 0.48 * (geo.cols.square or 1.0)  # within a cell or a square of its centre
     for r in range(n_rows):
         for c in range(n_cols):
             x, y = layout.to_world(r, c)
-            assert (x, y) == (c + 0.5, n_rows - r - 0.5)
             assert layout.to_square(x, y) == (r, c)
-            # Any point inside the square maps back to it.
-            assert layout.to_square(x - 0.49, y + 0.49) == (r, c)
-            assert layout.to_square(x + 0.49, y - 0.49) == (r, c)
+            if geo.notation == "squares" or (r % 2 and c % 2):
+                assert layout.to_square(x - inner, y + inner) == (r, c)
+                assert layout.to_square(x + inner, y - inner) == (r, c)
+
+
+def test_cell_notation_puts_cells_one_apart_and_walls_on_their_edges():
+    layout = maze("static_small")  # 11 x 21 characters, 5 x 10 cells
+    assert layout.geometry.notation == "cells" and layout.extent == (10.0, 5.0)
+    assert layout.to_world(1, 1) == (0.5, 4.5) and layout.to_world(1, 3) == (1.5, 4.5)  # neighbouring cells
+    assert layout.to_world(1, 2) == (1.0, 4.5)  # the opening between them: a point on the edge
+    assert layout.to_world(0, 0) == (0.0, 5.0) and layout.to_world(10, 20) == (10.0, 0.0)  # corners
+    # The wall between cells (1, 3) and (1, 5) (character (1, 4)) is WALL_THICKNESS thick about x = 2.
+    x0, x1, y0, y1 = layout.geometry.box(1, 4)
+    assert (x0, x1) == pytest.approx((2 - WALL_THICKNESS / 2, 2 + WALL_THICKNESS / 2))
+    assert (y0, y1) == (4.0, 5.0)
+    assert layout.to_square(2.0, 4.5) == (1, 4) and layout.to_square(2.02, 4.5) == (1, 5)
+
+
+def test_squares_notation_scales_every_character():
+    layout = maze("seek_avoid")  # 13 x 13 squares of 1.32 cells: DeepMind Lab's arena area
+    assert layout.geometry.notation == "squares" and layout.extent == pytest.approx((13 * 1.32, 13 * 1.32))
+    assert layout.to_world(1, 1) == pytest.approx((1.5 * 1.32, 11.5 * 1.32))
+    assert layout.geometry.box(0, 0) == pytest.approx((0.0, 1.32, 12 * 1.32, 13 * 1.32))
 
 
 def test_to_world_puts_the_top_row_at_high_y():
-    layout = maze("tiny")  # 11 x 11
+    layout = maze("tiny")  # 11 x 11 squares of 1 cell
     assert layout.to_world(0, 0) == (0.5, 10.5)
     assert layout.to_world(10, 8) == (8.5, 0.5)
     assert layout.to_square(-3.0, 100.0) == (0, 0)  # clamped
@@ -219,7 +241,7 @@ def test_to_world_puts_the_top_row_at_high_y():
     assert layout.cell_index(2, 6) == 2 * 11 + 6
 
 
-@pytest.mark.parametrize("name", ["static_small", "static_large", "i_maze"])
+@pytest.mark.parametrize("name", ["static_small", "static_large", "hidden_goal"])
 def test_position_class_of_each_maze_cell_is_its_cell_index(name):
     layout = maze(name)
     g_rows, g_cols = layout.position_grid
@@ -229,11 +251,11 @@ def test_position_class_of_each_maze_cell_is_its_cell_index(name):
 
 
 def test_position_class_at_known_points():
-    layout = maze("static_small")  # 11 x 21 squares, 5 x 10 classes
-    assert layout.position_class(0.0, 11.0) == 0  # top-left corner
-    assert layout.position_class(21.0, 0.0) == 49  # bottom-right corner
-    assert layout.position_class(10.5, 5.5) == 25  # centre: class row 2, column 5
-    assert layout.position_class(2.09, 11.0) == 0 and layout.position_class(2.11, 11.0) == 1
+    layout = maze("static_small")  # 5 x 10 cells, 5 x 10 classes
+    assert layout.position_class(0.0, 5.0) == 0  # top-left corner
+    assert layout.position_class(10.0, 0.0) == 49  # bottom-right corner
+    assert layout.position_class(5.5, 2.5) == 25  # centre: class row 2, column 5
+    assert layout.position_class(0.99, 5.0) == 0 and layout.position_class(1.01, 5.0) == 1
     assert layout.position_class(-5.0, 50.0) == 0 and layout.position_class(50.0, -5.0) == 49
     even = parse_layout("######\n#P...#\n#...G#\n######")  # even shape: one class per square
     assert even.position_grid == (4, 6)

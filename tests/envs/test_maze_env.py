@@ -25,8 +25,8 @@ LOOK_LEFT = ACTION_NAMES.index("look_left")
 
 
 def corridor(row: str, *, extra_meta: str = "") -> MazeEnv:
-    """A one-square-wide east-west corridor; the agent starts facing east."""
-    text = f"{extra_meta}\n{'#' * len(row)}\n{row}\n{'#' * len(row)}\n"
+    """A one-square-wide east-west corridor of 1-cell squares; the agent starts facing east."""
+    text = f"@square_size 1\n{extra_meta}\n{'#' * len(row)}\n{row}\n{'#' * len(row)}\n"
     env = MazeEnv(parse_layout(text), MazeConfig(**SMALL), seed=0)
     env.reset()
     face_east(env)
@@ -179,7 +179,7 @@ def test_i_maze_goal_in_an_alcove_apples_on_the_corridor():
     alcoves = set(layout.goal_candidates)
     assert len(alcoves) == 4
     corridor_row = {(r, c) for r, c, kind in layout.fruit}
-    assert all(r == 7 for r, _ in corridor_row) and len(corridor_row) == 8
+    assert all(r == 5 for r, _ in corridor_row) and len(corridor_row) == 4
     goals = set()
     for _ in range(40):
         env.reset()
@@ -325,7 +325,7 @@ def test_agent_stays_in_free_space_under_random_fuzz():
 
 def test_no_tunnelling_at_ten_times_top_speed():
     env = corridor("#P.G#")
-    env.data.qvel[0] = 10 * env.config.dynamics.max_speed
+    env.data.qvel[0] = 10 * env.config.motion.top_speed
     for _ in range(10):
         td = step(env, FORWARD)
         assert td[keys.POSITION][0].item() < 4.0 - AGENT_RADIUS + 0.1

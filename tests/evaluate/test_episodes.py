@@ -53,7 +53,7 @@ def test_same_seed_same_episode_other_seed_other_episode() -> None:
     a, b, c = run(7), run(7), run(8)
     assert np.array_equal(a.actions, b.actions) and np.allclose(a.positions, b.positions)
     assert np.allclose(a.hidden, b.hidden) and np.allclose(a.value, b.value)
-    assert not np.allclose(a.positions, c.positions)
+    assert a.positions.shape != c.positions.shape or not np.allclose(a.positions, c.positions)
     assert a.cell_state.shape == (len(a), 256)  # LSTM A3C: the one LSTM's c_t
     env.close()
 

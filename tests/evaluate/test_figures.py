@@ -9,6 +9,7 @@ from PIL import Image
 from navrl.evaluate.figures import (
     DEPTH_SAMPLES,
     DPI,
+    WIDTH_IN,
     decoder_steps,
     figure_size,
     save_depth,
@@ -18,6 +19,7 @@ from navrl.evaluate.figures import (
     save_trajectories,
     save_value,
 )
+from navrl.envs.registry import resolve_layout
 from navrl.evaluate.position_decoding import PositionDecoder
 from navrl.evaluate.tsne import embed_cells, save_tsne, tsne_skip_reason
 
@@ -75,6 +77,25 @@ def test_position_maps_paint_the_decoders_belief(tmp_path, tiny_layout, episodes
     _assert_figure(path, figure_size("position_decoding", tiny_layout, n_panels=len(decoder_steps(len(e)))))
 
 
+def test_figures_of_a_cell_layout_have_its_aspect_and_outline_the_goal_cell(tmp_path, episode_factory) -> None:
+    layout = resolve_layout("static_small")[0]  # 5 x 10 cells of 11 x 21 characters
+    walk = np.array([layout.to_world(1, c) for c in range(1, 8)] * 8, dtype=np.float32)  # along the top row of cells
+    e = episode_factory(layout, walk, goal_square=(1, 5), goal_steps=[8])  # the goal in cell (0, 2)
+    assert figure_size("trajectories", layout) == (WIDTH_IN, round(WIDTH_IN * 5 / 10 + 0.9, 2))
+    img = _assert_figure(save_trajectories(tmp_path / "t.png", layout, [e], title="t"),
+                         figure_size("trajectories", layout))
+    e.goal_cell = -1  # the same figure without the goal's outline (cue 1 is red too)
+    plain = _png(save_trajectories(tmp_path / "plain.png", layout, [e], title="t"))
+    rows, cols = np.nonzero(((img[..., 0] > 200) & (img[..., 1] < 60) & (img[..., 2] < 60)) & (img != plain).any(-1))
+    # The outline is one cell: a square a tenth of the maze's width on the figure.
+    assert 0.8 < np.ptp(rows) / np.ptp(cols) < 1.25 and np.ptp(cols) < img.shape[1] / 9
+    n_classes = int(np.prod(layout.position_grid))
+    e.hidden = np.eye(n_classes)[e.position_classes]
+    decoder = PositionDecoder(n_classes).fit(e.hidden, e.position_classes)
+    _assert_figure(save_position_maps(tmp_path / "p.png", layout, e, decoder, labels="grid", title="p"),
+                   figure_size("position_decoding", layout, n_panels=len(decoder_steps(len(e)))))
+
+
 def test_decoder_steps_start_at_zero_and_spread_out() -> None:
     assert decoder_steps(101).tolist() == [0, 4, 35, 75]
     assert decoder_steps(2).tolist() == [0, 1]
@@ -94,11 +115,18 @@ def test_save_figures_writes_what_the_agent_allows_and_says_why_not_the_rest(tmp
     assert not list(tmp_path.glob(".*tmp"))  # atomic writes leave no temporaries
 
 
+def _corridor_walk(layout) -> np.ndarray:
+    """World centres of the I-maze's central corridor (the row of its spawns), west to east."""
+    row = layout.spawns[0][0]
+    return np.array([layout.to_world(row, c) for c in range(layout.shape[1]) if not layout.walls[row, c]],
+                    dtype=np.float32)
+
+
 def test_tsne_separates_cell_states_by_goal_on_the_i_maze(tmp_path, i_maze_layout, episode_factory) -> None:
     rng = np.random.default_rng(0)
     goals = i_maze_layout.goal_candidates
     assert len(goals) == 4
-    walk = np.array([i_maze_layout.to_world(7, c) for c in range(4, 19)] * 4, dtype=np.float32)
+    walk = np.concatenate([_corridor_walk(i_maze_layout)] * 4)
     centres = rng.normal(scale=4.0, size=(4, 16))
     episodes = []
     for k in range(8):
@@ -117,7 +145,7 @@ def test_tsne_separates_cell_states_by_goal_on_the_i_maze(tmp_path, i_maze_layou
 
 
 def test_tsne_skip_reasons(i_maze_layout, tiny_layout, episode_factory) -> None:
-    walk = np.array([i_maze_layout.to_world(7, c) for c in range(4, 19)], dtype=np.float32)
+    walk = _corridor_walk(i_maze_layout)
     same_goal = [episode_factory(i_maze_layout, walk, seed=k) for k in range(3)]
     assert "same goal" in tsne_skip_reason(i_maze_layout, same_goal)
     same_goal[0].cell_state = None

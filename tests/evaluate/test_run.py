@@ -54,13 +54,17 @@ def test_eval_writes_every_file_beside_an_untouched_run(evaluated) -> None:
 def test_eval_json_holds_the_papers_metrics_consistently(evaluated) -> None:
     _, r, _ = evaluated
     assert r["agent"] == "nav_a3c_d1d2l" and r["maze"] == "tiny" and r["trained_agent_steps"] == 120
-    assert r["episodes"] == EPISODES and len(r["per_episode"]) == EPISODES and r["agent_steps_per_episode"] == 40
+    assert r["episodes"] == EPISODES and len(r["per_episode"]) == EPISODES
+    # 160 env steps at repeat 4: 40 agent steps, one more for each respawn (it cuts a repeat short).
+    steps = [e["agent_steps"] for e in r["per_episode"]]
+    assert all(40 <= s <= 40 + e["goals"] for s, e in zip(steps, r["per_episode"]))
+    assert r["agent_steps_per_episode"] == pytest.approx(sum(steps) / len(steps))
     assert r["score"] == pytest.approx(sum(e["score"] for e in r["per_episode"]) / EPISODES)
     assert r["goals"] == sum(e["goals"] > 0 for e in r["per_episode"])
     assert r["decoder_train_episodes"] + r["decoder_test_episodes"] == EPISODES
     assert 0.0 <= r["position_accuracy"] <= 1.0 and r["position_classes"] == 25
     assert r["position_decoder"]["n_test"] == 40 * r["decoder_test_episodes"]
-    assert r["loop_closure_steps"] == 40 * EPISODES  # every episode: the L head is not fit here
+    assert r["loop_closure_steps"] == sum(steps)  # every episode's steps: the L head is not fit here
     assert r["loop_closure_f1"] is None or 0 <= r["loop_closure_f1"] <= 1
     assert set(r["depth"]) == {"depth_d1", "depth_d2"} and r["depth_head"] == "depth_d2"
     assert r["depth_accuracy"] == r["depth"]["depth_d2"]["accuracy"]

@@ -10,9 +10,9 @@ diagonals only where both side squares are floor, lemon squares cost extra so pa
 go around them when the detour is cheap), cached until the target or the lemons
 change. Steering: the waypoint is the farthest square along the path that the agent
 sees along a straight segment keeping ``clearance`` from every wall (so it cuts
-corners without hugging them); the heading error to it, corrected for the agent's
-coasting (``mjcf.Dynamics`` time constants), picks turn-in-place, forward+look or
-forward.
+corners without hugging them); the heading error to it, from where the agent's
+coasting would take it (ioquake3's friction, ``navrl.envs.motion``), picks
+turn-in-place, forward+look or forward.
 """
 
 from __future__ import annotations
@@ -28,8 +28,10 @@ from tensordict.nn import TensorDictModuleBase
 
 from navrl import keys
 from navrl.envs.actions import ACTION_NAMES
-from navrl.envs.maze_env import FRUIT_RADIUS, FRUIT_REWARD
-from navrl.envs.mjcf import AGENT_RADIUS
+from navrl.envs.geometry import distance_to_boxes
+from navrl.envs.maze_env import FRUIT_REWARD, PICKUP_REACH
+from navrl.envs.mjcf import AGENT_RADIUS, wall_rects
+from navrl.envs.motion import CLOCK_HZ
 
 if TYPE_CHECKING:
     from navrl.envs.maze_env import MazeEnv
@@ -52,17 +54,19 @@ class ShortestPathController(TensorDictModuleBase):
 
     Args:
         env: the maze env it drives (read for ground truth only).
-        clearance: distance in squares a look-ahead segment keeps from walls; above
+        clearance: distance in cells a look-ahead segment keeps from walls; above
             the agent radius so momentum does not scrape corners.
-        lemon_cost: extra path length, in squares, charged for crossing a lemon.
+        lemon_cost: extra path length, in squares (characters), charged for crossing a lemon.
         lookahead: path squares considered for the waypoint.
         turn_threshold: heading error (radians) above which it turns in place.
         straight_threshold: heading error below which it only moves forward.
         action_key: where ``__call__`` writes the action.
     """
 
-    def __init__(self, env: MazeEnv, *, clearance: float = AGENT_RADIUS + 0.1, lemon_cost: float = 4.0,
-                 lookahead: int = 12, turn_threshold: float = 0.6, straight_threshold: float = 0.1,
+    # turn_threshold and clearance: the fastest of a small grid on static_small and the
+    # I-maze (4 episodes each: 0.25-0.6 rad, 0.18-0.25 cells).
+    def __init__(self, env: MazeEnv, *, clearance: float = AGENT_RADIUS + 0.05, lemon_cost: float = 4.0,
+                 lookahead: int = 12, turn_threshold: float = 0.4, straight_threshold: float = 0.1,
                  action_key: str = keys.ACTION) -> None:
         super().__init__()
         # Kept out of nn.Module's registry (the env is an nn.Module too): the env is
@@ -78,10 +82,11 @@ class ShortestPathController(TensorDictModuleBase):
         self.action_key = action_key
         layout = env.layout
         self._walls = layout.walls
-        self._n_rows = layout.shape[0]
-        dyn = env.config.dynamics
-        # Coasting after a command: speed and turn rate decay with these time constants.
-        self._tau_speed, self._tau_turn = dyn.speed_time_constant, dyn.turn_time_constant
+        self._wall_rects = wall_rects(layout)
+        motion = env.config.motion
+        # Coasting: above the stop speed, friction decays the speed exponentially with
+        # time constant 1 / friction engine seconds; looking has no inertia.
+        self._tau_speed = 1.0 / max(motion.friction, 1e-9) / (motion.frame_s * CLOCK_HZ)
         self._field_key: tuple | None = None
         self._field: np.ndarray | None = None
         self._target: tuple[int, int] | None = None
@@ -99,14 +104,14 @@ class ShortestPathController(TensorDictModuleBase):
         x, y, yaw = self.env.pose
         vel = None if tensordict is None else tensordict.get(keys.VELOCITY, None)
         if vel is None:
-            v_fwd = v_left = wz = 0.0
+            v_fwd = v_left = 0.0
         else:
-            v_fwd, v_left, wz = float(vel[0]), float(vel[1]), float(vel[5])
+            v_fwd, v_left = float(vel[0]), float(vel[1])
         cos, sin = math.cos(yaw), math.sin(yaw)
         # Where coasting alone would take the agent: plan and aim from there.
         px = x + (cos * v_fwd - sin * v_left) * self._tau_speed
         py = y + (sin * v_fwd + cos * v_left) * self._tau_speed
-        yaw_next = yaw + wz * self._tau_turn
+        yaw_next = yaw
         target = self._choose_target(x, y)
         wx, wy = self.waypoint(px, py, target)
         if math.hypot(wx - px, wy - py) < 1e-6:
@@ -195,7 +200,9 @@ class ShortestPathController(TensorDictModuleBase):
         sq = self.env.layout.to_square(x, y)
         if not self._walls[sq]:
             return sq
-        centres = [(r, c) for r, c in (sq + _OFFSETS).tolist() if not self._walls[r, c]]
+        n_rows, n_cols = self._walls.shape
+        centres = [(r, c) for r, c in (sq + _OFFSETS).tolist()
+                   if 0 <= r < n_rows and 0 <= c < n_cols and not self._walls[r, c]]
         return min(centres, key=lambda rc: math.hypot(*(np.subtract(self.env.layout.to_world(*rc), (x, y)))))
 
     def waypoint(self, x: float, y: float, target: tuple[int, int]) -> tuple[float, float]:
@@ -223,24 +230,13 @@ class ShortestPathController(TensorDictModuleBase):
         if (self.clearance_at(pts) < need).any():
             return False
         for lx, ly in lemons:
-            if np.hypot(pts[:, 0] - lx, pts[:, 1] - ly).min() < FRUIT_RADIUS + 0.1:
+            if np.abs(pts - (lx, ly)).max(axis=1).min() < PICKUP_REACH + 0.05:
                 return False
         return True
 
     def clearance_at(self, points: np.ndarray) -> np.ndarray:
-        """Distance from each world point ``(N, 2)`` to the nearest wall square, capped at 1."""
-        u = points[:, 0]
-        v = self._n_rows - points[:, 1]  # row axis, growing downwards like the file
-        col = np.clip(np.floor(u).astype(int), 1, self._walls.shape[1] - 2)
-        row = np.clip(np.floor(v).astype(int), 1, self._walls.shape[0] - 2)
-        best = np.ones(len(points))
-        for dr, dc in _OFFSETS:
-            r, c = row + dr, col + dc
-            dx = np.maximum(np.maximum(c - u, u - (c + 1)), 0.0)
-            dy = np.maximum(np.maximum(r - v, v - (r + 1)), 0.0)
-            d = np.where(self._walls[r, c], np.hypot(dx, dy), 1.0)
-            best = np.minimum(best, d)
-        return best
+        """Distance in cells from each world point ``(N, 2)`` to the nearest wall box, capped at 1."""
+        return distance_to_boxes(np.asarray(points, dtype=float), self._wall_rects)
 
 
 def run_episode(env: MazeEnv, controller: ShortestPathController | None = None,

@@ -106,6 +106,8 @@ class ViewCuller:
         self._filter_hits = bool((in_ray_groups & self._others).any())
         self._box_centre = model.geom_pos[self._occluders, :2]
         self._box_reach = model.geom_size[self._occluders, :2] + _DISTANCE_MARGIN
+        self._box_lo = self._box_centre - model.geom_size[self._occluders, :2]
+        self._box_hi = self._box_centre + model.geom_size[self._occluders, :2]
 
     @staticmethod
     def _check_occluders(model: mujoco.MjModel, occluders: np.ndarray) -> tuple[float, float]:
@@ -151,6 +153,7 @@ class ViewCuller:
         hidden = self._is_occluder.copy()
         hidden[seen] = False  # a ray that hit nothing marks entry -1, which is no geom
         hidden = hidden[:-1]
+        self._keep_slivers(hidden, culled, reach, eye, fx, fy)
         # Other geoms within the occluders' heights: drawn only if nearer than the reach of a column they span.
         z, rbound = data.geom_xpos[:, 2], self._model.geom_rbound
         within = self._others & ~culled & (z - rbound >= self._band[0]) & (z + rbound <= self._band[1])
@@ -166,6 +169,34 @@ class ViewCuller:
         groups[hidden] = CULLED_GROUP
         culled |= hidden
         return culled
+
+    def _keep_slivers(self, hidden: np.ndarray, culled: np.ndarray, reach: np.ndarray, eye: np.ndarray,
+                      fx: float, fy: float) -> None:
+        """Un-hide occluders no column ray hit that may still cover part of a pixel.
+
+        A thin wall seen end-on (DeepMind Lab's walls are 0.02 cells thick) can fall
+        between two column rays and still reach a pixel. An occluder stays drawn unless
+        every column within its angular span (plus half a column) meets a wall nearer
+        than the occluder's nearest point (every column, for one reaching behind the eye).
+        """
+        idx = np.flatnonzero(hidden[self._occluders] & ~culled[self._occluders])
+        if not idx.size:
+            return
+        lo, hi = self._box_lo[idx], self._box_hi[idx]
+        corners = np.stack([np.stack([lo[:, 0], lo[:, 1]], 1), np.stack([lo[:, 0], hi[:, 1]], 1),
+                            np.stack([hi[:, 0], lo[:, 1]], 1), np.stack([hi[:, 0], hi[:, 1]], 1)], 1)
+        rel = corners - eye[:2]
+        forward = rel[..., 0] * fx + rel[..., 1] * fy
+        right = rel[..., 0] * fy - rel[..., 1] * fx
+        behind = (forward <= 1e-6).any(axis=1)
+        ux = right / np.where(forward > 1e-6, forward, 1.0)
+        pitch = self._tan_x / self._width  # half a column, in units of rightward offset
+        spans = ((self._ux >= ux.min(axis=1)[:, None] - pitch) & (self._ux <= ux.max(axis=1)[:, None] + pitch)
+                 | behind[:, None])  # reaching behind the eye: it may span any column
+        gap = np.maximum(np.maximum(lo - eye[:2], eye[:2] - hi), 0.0)
+        nearest = np.hypot(gap[:, 0], gap[:, 1])
+        keep = (spans & (reach >= nearest[:, None])).any(axis=1)
+        hidden[self._occluders[idx[keep]]] = False
 
     def _column_reach(self, data: mujoco.MjData, eye: np.ndarray, fx: float,
                       fy: float) -> tuple[np.ndarray, np.ndarray]:

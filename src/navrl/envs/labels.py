@@ -4,21 +4,22 @@ Depth (paper section 3.1 and appendix B): planar depth of the central band of th
 view, subsampled to 4 x 16, normalised by a far range to [0, 1] and quantised into 8
 bands. Loop closure (section 3.2): ``l_t = 1`` when ``p_t`` is within ``eta1`` of an
 earlier ``p_t'`` of the trajectory since the last spawn, and some ``p_t''`` between
-them was farther than ``eta2`` from ``p_t``.
+them was farther than ``eta2`` from ``p_t``. Distances are cells (DeepMind Lab's 100
+units): eta1 = 1 cell, eta2 = 2 cells by default.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-# Class edges on normalised depth (depth / far, far = 8 squares). The paper's edges
+# Class edges on normalised depth (depth / far, far = 8 cells). The paper's edges
 # {0, .05, .175, .3, .425, .55, .675, .8, 1} are uniform on its transformed Z-buffer
 # ((z / 255) ** 10), which is not ours; ours are the octiles of normalised depth over
-# uniformly random poses on the free space of static_small and static_large
+# uniformly random poses in the cells of static_small and static_large
 # (benchmarks/depth_classes.py; histogram in docs/envs.md), so the 8 classes are about
-# equally frequent. In squares the edges are 0.38, 0.49, 0.59, 0.74, 1.05, 1.46 and
-# 2.18; the last band holds everything farther, up to the far range and the sky.
-DEPTH_EDGES = (0.0, 0.047, 0.061, 0.074, 0.092, 0.131, 0.182, 0.272, 1.0)
+# equally frequent. In cells the edges are 0.30, 0.45, 0.58, 0.75, 1.06, 1.40 and
+# 1.94; the last band holds everything farther, up to the far range and the sky.
+DEPTH_EDGES = (0.0, 0.038, 0.056, 0.073, 0.094, 0.132, 0.175, 0.243, 1.0)
 
 
 def depth_ray_directions(shape: tuple[int, int], *, fovy_deg: float, aspect: float, band: float) -> np.ndarray:

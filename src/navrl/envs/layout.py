@@ -2,7 +2,12 @@
 
 A layout file is, in order: comment lines (starting with ``;``), metadata lines
 (``@key value``), the entity grid, and optionally a blank line followed by a
-variations grid of the same shape. One character is one square of side 1.
+variations grid of the same shape. How characters lie in the world (in cells, DeepMind
+Lab's 100 units) is ``navrl.envs.geometry``'s: in cell notation (the default for a
+layout of odd size) cells are the characters on odd rows and columns and the
+characters between them thin walls or openings of no length; ``@square_size S`` makes
+every character an ``S x S`` square instead, walls solid (a layout of even size is
+squares of 1 cell unless it says otherwise).
 
 Entity grid characters:
 
@@ -22,7 +27,8 @@ Variations grid: ``.`` for the default region, ``A``-``Z`` for named regions
 (walls and floor of a region share a colour theme). Without it, regions are a
 coarse 3 x 3 tiling of the maze, so views still tell parts of the maze apart.
 
-Metadata keys: ``@position_grid RxC`` (the position-decoding grid; default the
+Metadata keys: ``@square_size S`` (squares notation, ``S`` cells a side),
+``@position_grid RxC`` (the position-decoding grid; default the
 maze-cell grid of an odd-sized DeepMind-Lab layout, else one class per square),
 ``@episode_steps N`` (env steps at 60 Hz), ``@refill_on_respawn yes|no`` (restore
 eaten fruit when the agent respawns), ``@respawn_when_cleared yes|no`` (respawn and
@@ -35,10 +41,13 @@ apples along its corridor).
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections import deque
 from pathlib import Path
 
 import numpy as np
+
+from navrl.envs.geometry import Geometry
 
 WALL_CHARS = frozenset("#*m123456789")
 FLOOR_CHARS = frozenset(". PGgALSM")
@@ -57,9 +66,9 @@ class LayoutError(ValueError):
 class Layout:
     """A parsed, validated maze layout.
 
-    Squares are addressed ``(row, col)`` with row 0 the top line of the file. World
-    coordinates are in squares: ``x = col + 0.5``, ``y = n_rows - row - 0.5``, so a
-    top-down view with +y up reads like the file.
+    Characters ("squares") are addressed ``(row, col)`` with row 0 the top line of the
+    file. World coordinates are in cells (``geometry``): ``x`` grows with the column and
+    ``y`` upwards, so a top-down view with +y up reads like the file.
     """
 
     name: str
@@ -70,7 +79,18 @@ class Layout:
     refill_on_respawn: bool = False
     respawn_when_cleared: bool = False
     redraw_fruit: bool = True
+    square_size: float | None = None  # None: cell notation
     source: str = "<string>"
+
+    @functools.cached_property
+    def geometry(self) -> Geometry:
+        """Where every character lies in the world (``navrl.envs.geometry``)."""
+        return Geometry.of(self.shape, self.square_size)
+
+    @property
+    def extent(self) -> tuple[float, float]:
+        """``(width, height)`` of the world in cells."""
+        return self.geometry.extent
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -116,22 +136,19 @@ class Layout:
         return row * self.shape[1] + col
 
     def to_world(self, row: float, col: float) -> tuple[float, float]:
-        """Centre of square ``(row, col)`` in world coordinates."""
-        return col + 0.5, self.shape[0] - row - 0.5
+        """Centre of square ``(row, col)`` in world coordinates (cells)."""
+        return self.geometry.centre(row, col)
 
     def to_square(self, x: float, y: float) -> tuple[int, int]:
-        """The ``(row, col)`` containing world point ``(x, y)``."""
-        n_rows, n_cols = self.shape
-        row = min(max(int(n_rows - y), 0), n_rows - 1)
-        col = min(max(int(x), 0), n_cols - 1)
-        return row, col
+        """The ``(row, col)`` whose floor holds world point ``(x, y)`` (clamped to the grid)."""
+        return self.geometry.square_at(x, y)
 
     def position_class(self, x: float, y: float) -> int:
-        """Index of ``(x, y)`` on the ``position_grid`` laid over the whole layout."""
-        n_rows, n_cols = self.shape
+        """Index of ``(x, y)`` on the ``position_grid`` laid over the whole world extent."""
+        width, height = self.extent
         g_rows, g_cols = self.position_grid
-        gr = min(max(int((n_rows - y) / n_rows * g_rows), 0), g_rows - 1)
-        gc = min(max(int(x / n_cols * g_cols), 0), g_cols - 1)
+        gr = min(max(int((height - y) / height * g_rows), 0), g_rows - 1)
+        gc = min(max(int(x / width * g_cols), 0), g_cols - 1)
         return gr * g_cols + gc
 
     def reachable_from(self, start: tuple[int, int]) -> np.ndarray:
@@ -223,6 +240,12 @@ def parse_layout(text: str, *, name: str = "layout", source: str = "<string>") -
     options = _parse_meta(meta, (n_rows, width), fail)
     layout = Layout(name=name, rows=norm_rows, regions=regions, source=source, **options)
 
+    if layout.square_size is None:
+        for r, c, colour in layout.cues:
+            if r % 2 == 0 and c % 2 == 0:
+                raise fail(first_row + r + 1, c + 1,
+                           f"cue {colour} on a corner (even row and column) of a cell layout: a corner post "
+                           "has no face for its panel; put the cue on a wall between two cells")
     spawns = layout.spawns
     if not spawns:
         raise fail(first_row + 1, None, "no spawn square; mark at least one floor square with 'P'")
@@ -270,13 +293,21 @@ def _parse_variations(variations: list[str], shape: tuple[int, int], first: int,
 
 def _parse_meta(meta: dict[str, tuple[int, str]], shape: tuple[int, int], fail) -> dict:
     n_rows, n_cols = shape
-    if n_rows % 2 and n_cols % 2:
-        grid = ((n_rows - 1) // 2, (n_cols - 1) // 2)
-    else:
-        grid = shape
-    options: dict = {"position_grid": grid}
+    cells = bool(n_rows % 2 and n_cols % 2) and "square_size" not in meta
+    # Cell notation: the cells are the position classes; squares: one class per square.
+    grid = ((n_rows - 1) // 2, (n_cols - 1) // 2) if cells else shape
+    options: dict = {"position_grid": grid, "square_size": None if cells else 1.0}
     for key, (line, value) in meta.items():
-        if key == "position_grid":
+        if key == "square_size":
+            try:
+                size = float(value)
+            except ValueError:
+                size = -1.0
+            if not 0 < size < 1e3:
+                raise fail(line, None, f"@square_size {value!r}: the side of a square in cells, a positive "
+                                       "number (e.g. 1; DeepMind Lab's cell is 100 units)")
+            options["square_size"] = size
+        elif key == "position_grid":
             parts = value.lower().split("x")
             if len(parts) != 2 or not all(p.strip().isdigit() and int(p) > 0 for p in parts):
                 raise fail(line, None, f"@position_grid {value!r}: write it as ROWSxCOLS, e.g. 5x10")
@@ -291,6 +322,6 @@ def _parse_meta(meta: dict[str, tuple[int, str]], shape: tuple[int, int], fail) 
             options[key] = _BOOL[value.lower()]
         else:
             raise fail(line, None,
-                       f"unknown metadata key @{key}; known: @position_grid, @episode_steps, "
+                       f"unknown metadata key @{key}; known: @square_size, @position_grid, @episode_steps, "
                        "@refill_on_respawn, @respawn_when_cleared, @redraw_fruit")
     return options

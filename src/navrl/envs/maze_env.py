@@ -3,7 +3,8 @@
 One agent step applies an action for ``action_repeat`` env steps of the 60 Hz clock,
 then renders the first-person view, casts the 4 x 16 depth rays and computes every
 label. Goal: +10 and a respawn at a random spawn square with a random heading. Fruit:
-collected once, vanishing when eaten. Episodes end only by truncation.
+collected once, vanishing when eaten. Episodes end only by truncation. Lengths are
+cells (DeepMind Lab's 100 units), motion is ioquake3's (``navrl.envs.motion``).
 """
 
 from __future__ import annotations
@@ -23,14 +24,25 @@ from navrl.envs.actions import ACTIONS, NUM_ACTIONS
 from navrl.envs.camera import FirstPersonCamera
 from navrl.envs.labels import DEPTH_EDGES, LoopClosureLabeler, depth_classes, depth_ray_directions
 from navrl.envs.layout import Layout
-from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, WALL_HEIGHT, WALL_PREFIX, Dynamics, build_mjcf
+from navrl.envs.mjcf import EYE_HEIGHT, FRUIT_STYLE, WALL_GROUP, WALL_HEIGHT, WALL_PREFIX, build_mjcf
+from navrl.envs.motion import Motion
 from navrl.envs.observation import StepArrays
 
 FRUIT_REWARD = {"apple": 1.0, "strawberry": 2.0, "lemon": -1.0, "melon": 10.0}
 GOAL_REWARD = 10.0
-GOAL_RADIUS = 0.45  # squares, agent centre to goal centre
-FRUIT_RADIUS = 0.4
+# ioquake3's BG_PlayerTouchesItem (bg_misc.c): an item is picked up when the player's
+# origin minus the item's lies within x in [-50, 44] and |y| <= 36 units, on the
+# world's axes whatever the heading. In cells:
+PICKUP_X = (-0.50, 0.44)
+PICKUP_Y = 0.36
+PICKUP_REACH = 0.5  # the farthest a pickup reaches along an axis (planning margins, spawns)
 _HIDDEN_Z = -10.0
+
+
+def touches(x: float, y: float, item_x: float, item_y: float) -> bool:
+    """Whether an agent at ``(x, y)`` picks up an item at ``(item_x, item_y)`` (ioquake3's test)."""
+    dx = x - item_x
+    return PICKUP_X[0] <= dx <= PICKUP_X[1] and abs(y - item_y) <= PICKUP_Y
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,17 +56,19 @@ class MazeConfig:
             one minute.
         random_goal: redraw goal and fruit at every reset (Random Goal mazes, I-maze).
         depth_shape: rows x columns of the depth target.
-        depth_far: far range in squares; depth is divided by it and clipped to 1.
+        depth_far: far range in cells; depth is divided by it and clipped to 1.
         depth_band: fraction of the image height, centred, that the depth rows span.
         fovy: vertical field of view in degrees.
         substeps: physics steps per env step.
-        eta1, eta2: loop-closure thresholds in squares.
+        eta1, eta2: loop-closure thresholds in cells (the paper's eta1 "close", eta2
+            "far" between p_t and an earlier p_t': 1 and 2 cells).
         truth: include the ``truth`` sub-dict (position, cell, events: for metrics and
             analysis; training leaves it out, since neither the loss nor the curve reads it).
         depth_image: also render ``depth_image``, the planar depth of every pixel from
             the camera's depth buffer, normalised as the depth targets are (divided by
             ``depth_far``, clipped to 1): the RGBD agent's fourth input channel. Off by
             default, so that other agents pay nothing for it.
+        motion: ioquake3's movement constants and the look rate.
     """
 
     width: int = 84
@@ -71,7 +85,7 @@ class MazeConfig:
     eta2: float = 2.0
     truth: bool = True
     depth_image: bool = False
-    dynamics: Dynamics = Dynamics()
+    motion: Motion = Motion()
 
     def __post_init__(self) -> None:
         for name in ("width", "height", "action_repeat", "substeps"):
@@ -132,8 +146,7 @@ class MazeEnv(EnvBase):
         self.config = config
         self.episode_steps = config.episode_steps or layout.episode_steps or 3600
         self.model = mujoco.MjModel.from_xml_string(
-            build_mjcf(layout, width=config.width, height=config.height, fovy=config.fovy,
-                       substeps=config.substeps, dynamics=config.dynamics)
+            build_mjcf(layout, width=config.width, height=config.height, fovy=config.fovy, substeps=config.substeps)
         )
         self.data = mujoco.MjData(self.model)
         self._camera: FirstPersonCamera | None = None  # made on first use, in the process that renders
@@ -237,10 +250,21 @@ class MazeEnv(EnvBase):
     def _step_world(self, action: int, out: StepArrays, i: int) -> None:
         """One agent step with ``action``; observation, reward and flags go to row ``i`` of ``out``."""
         model, data = self.model, self.data
-        data.ctrl[:] = ACTIONS[action]
+        forward, strafe, turn = ACTIONS[action].tolist()
+        motion = self.config.motion
         reward, goal, respawned, fruit = 0.0, False, False, False
         env_steps = self._clock.env_steps
         for _ in range(self.config.action_repeat):
+            # ioquake3's frame: the command sets the velocity (look: no inertia), then
+            # MuJoCo moves the agent for the frame and its contacts stop it at the walls.
+            yaw = float(data.qpos[2])
+            cos, sin = math.cos(yaw), math.sin(yaw)
+            wish_x, wish_y = forward * cos - strafe * sin, forward * sin + strafe * cos
+            norm = math.hypot(wish_x, wish_y)
+            if norm:
+                wish_x, wish_y = wish_x / norm, wish_y / norm
+            vx, vy, _ = data.qvel.tolist()
+            data.qvel[:] = (*motion.walk(vx, vy, wish_x, wish_y), turn * motion.turn_rate)
             mujoco.mj_step(model, data, self.config.substeps)
             env_steps += 1
             r, g, s, f = self._collect()
@@ -261,12 +285,11 @@ class MazeEnv(EnvBase):
         """Rewards of the current env step; respawns and refills as the task says."""
         x, y = self.data.qpos[:2].tolist()  # Python floats: a few scalar tests beat numpy's call overhead
         reward, goal, respawn, fruit = 0.0, False, False, False
-        if self._goal_xy is not None and math.hypot(x - self._goal_xy[0], y - self._goal_xy[1]) < GOAL_RADIUS:
+        if self._goal_xy is not None and touches(x, y, *self._goal_xy):
             reward += GOAL_REWARD
             goal = respawn = True
         if self._alive:
-            for i in [i for i in self._alive if math.hypot(x - self._fruit_xy[i][0], y - self._fruit_xy[i][1])
-                      < FRUIT_RADIUS]:
+            for i in [i for i in self._alive if touches(x, y, *self._fruit_xy[i])]:
                 reward += FRUIT_REWARD[self._fruit_kinds[i]]
                 self._set_fruit(i, alive=False)
                 fruit = True
@@ -319,7 +342,7 @@ class MazeEnv(EnvBase):
         """Random spawn square (never the goal's) and random heading, at rest."""
         choices = self._spawn_xy
         if self._goal_xy is not None:
-            away = np.hypot(*(choices - self._goal_xy).T) > GOAL_RADIUS
+            away = np.abs(choices - self._goal_xy).max(axis=1) > PICKUP_REACH
             if away.any():
                 choices = choices[away]
         x, y = choices[self._rng.integers(len(choices))]
@@ -394,7 +417,7 @@ class MazeEnv(EnvBase):
 
     @property
     def pose(self) -> tuple[float, float, float]:
-        """Agent ``(x, y, yaw)`` in world coordinates (squares, radians)."""
+        """Agent ``(x, y, yaw)`` in world coordinates (cells, radians)."""
         x, y, yaw = self.data.qpos
         return float(x), float(y), float(yaw)
 

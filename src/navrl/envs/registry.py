@@ -28,10 +28,10 @@ class MazeEntry:
 
 
 MAZES: dict[str, MazeEntry] = {
-    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0", 0.85, 58.2),
-    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0", 0.95, 74.6),
-    "static_large": MazeEntry("static_large.txt", False, 10800, "navrl/StaticLarge-v0", 0.62, 133.8),
-    "random_goal_large": MazeEntry("static_large.txt", True, 10800, "navrl/RandomGoalLarge-v0", 1.25, 104.5),
+    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0", 7.62, 138.0),
+    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0", 5.75, 177.2),
+    "static_large": MazeEntry("static_large.txt", False, 9000, "navrl/StaticLarge-v0", 1.5, 260.8),
+    "random_goal_large": MazeEntry("static_large.txt", True, 9000, "navrl/RandomGoalLarge-v0", 1.25, 104.5),
     "i_maze": MazeEntry("i_maze.txt", True, 3600, "navrl/IMaze-v0", 4.1, 90.7),
     "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0", 0.17, 15.2),
     "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0", 12.05,

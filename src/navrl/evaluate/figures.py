@@ -32,7 +32,7 @@ from navrl.evaluate.episodes import ENV_HZ, Episode
 from navrl.evaluate.loop_closure import FN, FP, TP, outcomes
 from navrl.train.atomic import atomic_write
 from navrl.evaluate.position_decoding import PositionDecoder, label_raster
-from navrl.view.maps import GOAL_RGB, draw_squares
+from navrl.view.maps import GOAL_RGB, draw_squares, floor_rect
 from navrl.view.tour import depth_colormap
 
 DPI = 100
@@ -42,13 +42,14 @@ DECODER_STEPS = 4
 DEPTH_EVERY = 40  # steps between depth samples, as in the paper's figure
 DEPTH_SAMPLES = 8
 FIRST_SEGMENT_RGB = (0.55, 0.55, 0.55)
-BELIEF_PX = 8  # raster pixels per square of the belief maps
+BELIEF_PX = 8  # raster pixels per cell of the belief maps
 BELIEF_CMAP = "RdPu"  # white to purple: probability 0 to 1, one scale for every panel
 
 
 def figure_size(kind: str, layout: Layout, n_panels: int = 1, n_rows: int = 1) -> tuple[float, float]:
     """Size in inches of figure ``kind``; the PNG is this times :data:`DPI`."""
-    aspect = layout.shape[0] / layout.shape[1]
+    width, height = layout.extent
+    aspect = height / width
     if kind in ("trajectories", "position_decoding"):
         return WIDTH_IN, round(WIDTH_IN / max(n_panels, 1) * aspect + 0.9, 2)
     if kind == "value":
@@ -102,10 +103,11 @@ def _goal_square(layout: Layout, episode: Episode) -> tuple[int, int] | None:
 
 
 def _mark_goal(ax, layout: Layout, episode: Episode) -> None:
+    """Outline the goal's floor: its cell, or a small box on an opening between cells."""
     square = _goal_square(layout, episode)
     if square is not None:
-        r, c = square
-        ax.add_patch(matplotlib.patches.Rectangle((c, layout.shape[0] - r - 1), 1, 1, fill=False,
+        x0, x1, y0, y1 = floor_rect(layout, *square)
+        ax.add_patch(matplotlib.patches.Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False,
                                                   edgecolor="red", linewidth=2.0, zorder=6))
 
 
@@ -123,7 +125,7 @@ def save_trajectories(path: Path, layout: Layout, episodes: list[Episode], *, ti
                Line2D([], [], color=segment_colours(2)[1], lw=2, label="after a respawn (one colour each)"),
                Line2D([], [], ls="none", marker="o", mfc="w", mec="k", label="spawn / respawn"),
                Line2D([], [], ls="none", marker="*", ms=11, mfc=GOAL_RGB, mec="k", label="goal reached"),
-               Line2D([], [], ls="none", marker="s", ms=11, mfc="none", mec="red", label="goal square")]
+               Line2D([], [], ls="none", marker="s", ms=11, mfc="none", mec="red", label="goal location")]
     fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=7, frameon=False)
     fig.suptitle(title, fontsize=10)
     fig.subplots_adjust(left=0.01, right=0.99, top=0.86, bottom=0.12, wspace=0.05)
@@ -165,13 +167,13 @@ def save_position_maps(path: Path, layout: Layout, episode: Episode, decoder: Po
     raster = label_raster(layout, BELIEF_PX, labels)
     true = episode.position_classes if labels == "grid" else episode.cells
     fig = _figure("position_decoding", layout, n_panels=len(steps))
-    n_rows, n_cols = layout.shape
+    width, height = layout.extent
     image = None
     for j, (t, p) in enumerate(zip(steps, probs)):
         ax = fig.add_subplot(1, len(steps), j + 1)
         draw_background(ax, layout)
         belief = np.ma.masked_less(p[raster], 1e-3)  # walls and unlikely places stay visible
-        image = ax.imshow(belief, extent=(0, n_cols, 0, n_rows), origin="upper", cmap=BELIEF_CMAP,
+        image = ax.imshow(belief, extent=(0, width, 0, height), origin="upper", cmap=BELIEF_CMAP,
                           vmin=0.0, vmax=1.0, alpha=0.8, zorder=3, interpolation="nearest")
         start = int(np.flatnonzero(episode.respawned[: t + 1])[-1])
         trail = episode.positions[start : t + 1]

@@ -111,14 +111,16 @@ def position_label(layout, x: float, y: float, labels: str = "grid") -> int:
 
 
 def label_raster(layout, px: int, labels: str = "grid") -> np.ndarray:
-    """``(n_rows * px, n_cols * px)`` class of every pixel of a top-down map, row 0 at the top.
+    """Class of every pixel of a top-down map of the world at ``px`` pixels per cell, row 0 at the top.
 
-    Indexing a decoder's probabilities with it paints its belief on the map.
+    The raster is ``navrl.view.maps.map_raster``'s (``raster_shape``); indexing a
+    decoder's probabilities with it paints its belief on the map.
     """
-    n_rows, n_cols = layout.shape
-    out = np.empty((n_rows * px, n_cols * px), dtype=np.int64)
-    for i in range(n_rows * px):
-        y = n_rows - (i + 0.5) / px
-        for j in range(n_cols * px):
-            out[i, j] = position_label(layout, (j + 0.5) / px, y, labels)
-    return out
+    from navrl.view.maps import pixel_centres
+
+    xs, ys = pixel_centres(layout, px)
+    # Both labellings are row-major indices over a grid of rows and columns, so a
+    # pixel's class is its row's class plus its column's (less their shared corner).
+    col = np.array([position_label(layout, x, ys[0], labels) for x in xs], dtype=np.int64)
+    row = np.array([position_label(layout, xs[0], y, labels) for y in ys], dtype=np.int64)
+    return row[:, None] + (col - col[0])[None, :]

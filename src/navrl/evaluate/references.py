@@ -35,7 +35,9 @@ REFERENCES = ("random", "scripted")
 def reference_key(maze: str, env_kwargs: dict[str, Any], seeds: list[int]) -> str:
     """The cache key of a reference measurement (the layout by the SHA-256 of its rows)."""
     env = navrl.make_env(maze, **env_kwargs)  # compiles the model only: no GL context, no step
-    layout = hashlib.sha256("\n".join(env.layout.rows).encode()).hexdigest()[:16]
+    # The rows and how they lie in the world (cell notation or squares of a size).
+    text = "\n".join(env.layout.rows) + f"\n@square_size {env.layout.square_size}"
+    layout = hashlib.sha256(text.encode()).hexdigest()[:16]
     env.close()
     return json.dumps({"maze": maze, "layout": layout, "options": env_kwargs, "seeds": seeds,
                        "navrl": navrl.__version__}, sort_keys=True, default=str)

@@ -20,7 +20,7 @@ from navrl.envs.maze_env import MazeEnv
 from navrl.evaluate.episodes import Episode
 from navrl.evaluate.figures import BELIEF_CMAP
 from navrl.evaluate.position_decoding import PositionDecoder, label_raster
-from navrl.view.maps import GOAL_RGB, fruit_rgb, map_raster
+from navrl.view.maps import GOAL_RGB, char_px, fruit_rgb, map_pixel, map_raster, paint_walls
 from navrl.view.tour import draw_agent
 
 VIEW_TARGET_PX = 256
@@ -53,13 +53,16 @@ class EvalVideoFrames:
         h, w = episode.frames.shape[1:3]
         self.scale = max(1, math.ceil(VIEW_TARGET_PX / h))
         self.view_h, self.view_w = h * self.scale, w * self.scale
-        n_rows, n_cols = self.layout.shape
-        self.px = max(4, self.view_h // n_rows)
+        # Pixels per cell: the map is as high as the view. Markers scale with the characters.
+        self.px = max(4, int(self.view_h // self.layout.extent[1]))
+        self.mark = char_px(self.layout, self.px)
         self.background = map_raster(self.layout, self.px).astype(np.float32)
         self.belief = None
         if decoder is not None:
             self.belief = decoder.predict_proba(episode.hidden)  # (T, n_classes)
             self.raster = label_raster(self.layout, self.px, labels)
+            # The belief is painted on the floor only: a thin wall under it would vanish.
+            self.floor = 1.0 - paint_walls(np.zeros((*self.raster.shape, 1)), self.layout, self.px, colour=1.0)
         self.heat = matplotlib.colormaps[BELIEF_CMAP]
         map_h, map_w = self.background.shape[:2]
         self.body_h = max(self.view_h, map_h)
@@ -71,7 +74,7 @@ class EvalVideoFrames:
         self._trace = self._value_trace()
 
     def _to_px(self, x: float, y: float) -> tuple[float, float]:
-        return x * self.px, (self.layout.shape[0] - y) * self.px
+        return map_pixel(self.layout, self.px, x, y)
 
     def _map(self, t: int) -> Image.Image:
         img = self.background
@@ -79,29 +82,29 @@ class EvalVideoFrames:
             # Opacity relative to the most likely location, colour by its probability
             # (figures.BELIEF_CMAP from 0.3 up, so that even a diffuse belief shows).
             p = self.belief[t]
-            alpha = (p / max(p.max(), 1e-9))[self.raster][..., None] * 0.85
+            alpha = (p / max(p.max(), 1e-9))[self.raster][..., None] * 0.85 * self.floor
             heat = self.heat(0.3 + 0.7 * p[self.raster])[..., :3] * 255
             img = img * (1 - alpha) + heat * alpha
         m = Image.fromarray(img.round().astype(np.uint8))
         draw = ImageDraw.Draw(m)
-        ep, px = self.episode, self.px
+        ep, mark = self.episode, self.mark
         if ep.goal_cell >= 0:
             r, c = divmod(ep.goal_cell, self.layout.shape[1])
             gx, gy = self._to_px(*self.layout.to_world(r, c))
-            rad = px * 0.35
+            rad = mark * 0.35
             draw.ellipse([gx - rad, gy - rad, gx + rad, gy + rad], fill=_rgb255(GOAL_RGB), outline=(0, 0, 0))
         for x, y, kind, alive in (ep.fruit_states[t] if ep.fruit_states else []):
             if alive:
                 fx, fy = self._to_px(x, y)
-                rad = px * 0.2
+                rad = mark * 0.2
                 draw.ellipse([fx - rad, fy - rad, fx + rad, fy + rad], fill=_rgb255(fruit_rgb(kind)),
                              outline=(0, 0, 0))
         start = int(np.flatnonzero(ep.respawned[: t + 1])[-1])  # trail since the last (re)spawn
         trail = [self._to_px(*p) for p in ep.positions[start : t + 1]]
         if len(trail) > 1:
-            draw.line(trail, fill=(40, 170, 255), width=max(1, px // 6))
+            draw.line(trail, fill=(40, 170, 255), width=max(1, int(mark // 6)))
         x, y = self._to_px(*ep.positions[t])
-        draw_agent(draw, x, y, float(ep.headings[t]), px=px, hfov=self.hfov, fill=(40, 170, 255))
+        draw_agent(draw, x, y, float(ep.headings[t]), px=mark, hfov=self.hfov, fill=(40, 170, 255))
         return m
 
     def _value_trace(self) -> tuple[np.ndarray, float, float] | None:

@@ -30,6 +30,7 @@ from tensordict import TensorDict
 from navrl import keys
 from navrl.play.controls import action_for, controls
 from navrl.play.record import HumanEpisode, write_session
+from navrl.view.maps import char_px, map_pixel, map_raster
 
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 import pygame  # noqa: E402
@@ -84,9 +85,7 @@ class PlayGame:
         cfg = self.env.config
         self._view = (cfg.width * self.scale, cfg.height * self.scale)
         layout = self.env.layout
-        self._map_px = max(2, (self._view[1] // 2) // layout.shape[0])
-        from navrl.view.maps import map_raster
-
+        self._map_px = max(2, int((self._view[1] // 2) // layout.extent[1]))  # pixels per cell
         raster = map_raster(layout, self._map_px)
         self._map = pygame.surfarray.make_surface(raster.transpose(1, 0, 2))
         width = self._view[0] + raster.shape[1] + 12
@@ -104,10 +103,9 @@ class PlayGame:
             x0 = self._view[0] + 6
             screen.blit(self._map, (x0, HUD_PX))
             x, y, _ = self.env.pose
-            n_rows = self.env.layout.shape[0]
-            pygame.draw.circle(screen, (230, 40, 40), (x0 + int(x * self._map_px), HUD_PX + int((n_rows - y) *
-                                                                                                 self._map_px)),
-                               max(2, self._map_px // 3))
+            u, v = map_pixel(self.env.layout, self._map_px, x, y)
+            pygame.draw.circle(screen, (230, 40, 40), (x0 + int(u), HUD_PX + int(v)),
+                               max(2, int(char_px(self.env.layout, self._map_px) // 3)))
         left = max(0, self.env.episode_steps - self.env.env_steps) / 60
         text = f"score {score:g}   time left {left:5.1f} s   goals {goals}" + ("   PAUSED (P)" if paused else "")
         screen.blit(self._font.render(text, True, (235, 235, 235)), (8, 6))

@@ -26,7 +26,7 @@ from navrl import keys
 from navrl.envs.actions import ACTION_NAMES, NUM_ACTIONS
 from navrl.envs.labels import DEPTH_EDGES
 from navrl.envs.maze_env import MazeEnv
-from navrl.view.maps import GOAL_RGB, SPAWN_RGB, fruit_rgb, map_raster
+from navrl.view.maps import GOAL_RGB, SPAWN_RGB, char_px, fruit_rgb, map_pixel, map_raster
 
 log = logging.getLogger(__name__)
 
@@ -38,8 +38,12 @@ STRIP_DPI = 100
 STRIP_PANEL_IN = 1.6
 
 
-def draw_agent(draw: Any, x: float, y: float, yaw: float, *, px: int, hfov: float, fill: tuple[int, int, int]) -> float:
-    """The agent on a PIL map: a disc at pixel ``(x, y)`` with its field of view's edges; returns the disc's radius."""
+def draw_agent(draw: Any, x: float, y: float, yaw: float, *, px: float, hfov: float,
+               fill: tuple[int, int, int]) -> float:
+    """The agent on a PIL map: a disc at pixel ``(x, y)`` with its field of view's edges; returns the disc's radius.
+
+    ``px`` is the markers' scale, the map's pixels between characters (``maps.char_px``).
+    """
     reach = px * 1.2
     for side in (-1, 1):
         a = yaw + side * hfov / 2
@@ -230,8 +234,9 @@ class _VideoFrames:
         h, w = tour.frames.shape[1:3]
         self.scale = max(1, math.ceil(VIEW_TARGET_PX / h))
         self.view_h, self.view_w = h * self.scale, w * self.scale
-        n_rows, n_cols = self.layout.shape
-        self.px = max(4, self.view_h // n_rows)
+        # Pixels per cell: the map is as high as the view. Markers scale with the characters.
+        self.px = max(4, int(self.view_h // self.layout.extent[1]))
+        self.mark = char_px(self.layout, self.px)
         self.background = map_raster(self.layout, self.px)
         self._draw_spawns()
         map_h, map_w = self.background.shape[:2]
@@ -242,19 +247,19 @@ class _VideoFrames:
         self.hfov = 2 * math.atan(math.tan(math.radians(env.config.fovy) / 2) * w / h)
 
     def _to_px(self, x: float, y: float) -> tuple[float, float]:
-        return x * self.px, (self.layout.shape[0] - y) * self.px
+        return map_pixel(self.layout, self.px, x, y)
 
     def _draw_spawns(self) -> None:
         img = Image.fromarray(self.background)
         draw = ImageDraw.Draw(img)
-        r = self.px * 0.25
+        r = self.mark * 0.25
         for row, col in self.layout.spawns:
             x, y = self._to_px(*self.layout.to_world(row, col))
             draw.polygon([(x, y - r), (x - r, y + r), (x + r, y + r)], fill=_rgb255(SPAWN_RGB))
         self.background = np.asarray(img)
 
     def frame(self, t: int) -> np.ndarray:
-        tour, px = self.tour, self.px
+        tour, mark = self.tour, self.mark
         canvas = Image.new("RGB", (self.size[1], self.size[0]), (20, 20, 24))
         view = Image.fromarray(tour.frames[t]).resize((self.view_w, self.view_h), Image.NEAREST)
         canvas.paste(view, (0, HEADER_PX))
@@ -263,23 +268,23 @@ class _VideoFrames:
         goal = tour.goals[t]
         if goal is not None:
             gx, gy = self._to_px(*self.layout.to_world(*goal))
-            r = px * 0.35
+            r = mark * 0.35
             draw.ellipse([gx - r, gy - r, gx + r, gy + r], fill=_rgb255(GOAL_RGB), outline=(0, 0, 0))
         for x, y, kind, alive in tour.fruit[t]:
             if alive:
                 fx, fy = self._to_px(x, y)
-                r = px * 0.2
+                r = mark * 0.2
                 draw.ellipse([fx - r, fy - r, fx + r, fy + r], fill=_rgb255(fruit_rgb(kind)), outline=(0, 0, 0))
         # Trail since the last segment start, fading from old to new.
         start = int(np.flatnonzero(tour.breaks[: t + 1])[-1])
         trail = [self._to_px(*p) for p in tour.positions[start : t + 1]]
         if len(trail) > 1:
-            draw.line(trail, fill=(230, 60, 60), width=max(1, px // 6))
+            draw.line(trail, fill=(230, 60, 60), width=max(1, int(mark // 6)))
         x, y = self._to_px(*tour.positions[t])
         yaw = tour.headings[t]
-        r = draw_agent(draw, x, y, yaw, px=px, hfov=self.hfov, fill=(220, 30, 30))
+        r = draw_agent(draw, x, y, yaw, px=mark, hfov=self.hfov, fill=(220, 30, 30))
         draw.line([(x, y), (x + r * 1.6 * math.cos(yaw), y - r * 1.6 * math.sin(yaw))], fill=(255, 255, 255),
-                  width=max(1, px // 8))
+                  width=max(1, int(mark // 8)))
         canvas.paste(m, (self.view_w + 8, HEADER_PX))
         ImageDraw.Draw(canvas).text(
             (4, 4), f"{self.layout.name}  step {t}/{len(tour) - 1}  return {tour.rewards[: t + 1].sum():g}",
