@@ -78,7 +78,7 @@ def test_every_asset_parses_and_is_connected(name):
 
 @pytest.mark.parametrize(
     ("name", "shape", "grid", "steps"),
-    [("static_small", (11, 21), (5, 10), 3600), ("static_large", (19, 31), (9, 15), 10800)],
+    [("static_small", (11, 21), (5, 10), 3600), ("static_large", (19, 31), (9, 15), 9000)],
 )
 def test_static_mazes_are_dmlab_cell_mazes(name, shape, grid, steps):
     layout = maze(name)
