@@ -252,6 +252,7 @@ class MazeEnv(EnvBase):
         model, data = self.model, self.data
         forward, strafe, turn = ACTIONS[action].tolist()
         motion = self.config.motion
+        yaw_rate = turn * motion.turn_rate  # look: a fixed rate, no inertia
         reward, goal, respawned, fruit = 0.0, False, False, False
         env_steps = self._clock.env_steps
         for _ in range(self.config.action_repeat):
@@ -264,7 +265,7 @@ class MazeEnv(EnvBase):
             if norm:
                 wish_x, wish_y = wish_x / norm, wish_y / norm
             vx, vy, _ = data.qvel.tolist()
-            data.qvel[:] = (*motion.walk(vx, vy, wish_x, wish_y), turn * motion.turn_rate)
+            data.qvel[:] = (*motion.walk(vx, vy, wish_x, wish_y), yaw_rate)
             mujoco.mj_step(model, data, self.config.substeps)
             env_steps += 1
             r, g, s, f = self._collect()
