@@ -262,7 +262,7 @@ def test_step_depth_equals_depth_at_the_pose():
 
 
 def test_depth_classes_edges():
-    values = np.array([0.0, 0.0469, 0.047, 0.1, 0.271, 0.272, 0.9, 1.0])
+    values = np.array([0.0, 0.0379, 0.038, 0.1, 0.242, 0.243, 0.9, 1.0])  # edges .038, .094, .175, .243
     assert depth_classes(values).tolist() == [0, 0, 1, 4, 6, 7, 7, 7]
 
 
