@@ -9,6 +9,7 @@ model and loss tests do not need MuJoCo; tests of the real env use
 from __future__ import annotations
 
 import importlib.util
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from types import ModuleType
@@ -19,12 +20,19 @@ if importlib.util.find_spec("torch") is None:  # the stack lives in the venv, no
     pytest.exit("navrl's tests need its environment: run `. .venv/bin/activate && python -m pytest` "
                 "(install it first with `bash scripts/install.sh`)", returncode=4)
 
+import absl.logging
 import torch
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
 from navrl import keys
+
+# absl (imported by dm_control) builds its handler on whatever sys.stderr is at import, and
+# Hydra's logging setup closes every handler it finds: under pytest's capture that closed
+# pytest's own capture file mid-run ("lost sys.stderr"). Bound to the real stderr, absl
+# leaves it open (it never closes sys.__stderr__).
+absl.logging.get_absl_handler().python_handler.stream = sys.__stderr__
 
 
 class FakeMazeEnv(EnvBase):

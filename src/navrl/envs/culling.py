@@ -42,6 +42,8 @@ CULLED_GROUP = 5
 _ANGLE_MARGIN = 0.02
 #: Extra distance (world units) a geom may lie behind the first wall of a column and still be drawn.
 _DISTANCE_MARGIN = 0.05
+#: Columns (pixel widths) an occluder no column ray hit may lie from a column's centre and still be drawn.
+SLIVER_MARGIN = 0.5
 _FAR = 1e6
 
 
@@ -190,7 +192,7 @@ class ViewCuller:
         right = rel[..., 0] * fy - rel[..., 1] * fx
         behind = (forward <= 1e-6).any(axis=1)
         ux = right / np.where(forward > 1e-6, forward, 1.0)
-        pitch = self._tan_x / self._width  # half a column, in units of rightward offset
+        pitch = SLIVER_MARGIN * 2 * self._tan_x / self._width  # the margin, in units of rightward offset
         spans = ((self._ux >= ux.min(axis=1)[:, None] - pitch) & (self._ux <= ux.max(axis=1)[:, None] + pitch)
                  | behind[:, None])  # reaching behind the eye: it may span any column
         gap = np.maximum(np.maximum(lo - eye[:2], eye[:2] - hi), 0.0)
