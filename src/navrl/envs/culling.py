@@ -42,8 +42,9 @@ CULLED_GROUP = 5
 _ANGLE_MARGIN = 0.02
 #: Extra distance (world units) a geom may lie behind the first wall of a column and still be drawn.
 _DISTANCE_MARGIN = 0.05
-#: Columns (pixel widths) an occluder no column ray hit may lie from a column's centre and still be drawn.
-SLIVER_MARGIN = 0.5
+#: Pixels an occluder no column ray hit may lie from a column's centre and still be drawn (the
+#: rasteriser resolves 1/256 pixel on llvmpipe).
+SLIVER_MARGIN = 1 / 32
 _FAR = 1e6
 
 
@@ -110,6 +111,9 @@ class ViewCuller:
         self._box_reach = model.geom_size[self._occluders, :2] + _DISTANCE_MARGIN
         self._box_lo = self._box_centre - model.geom_size[self._occluders, :2]
         self._box_hi = self._box_centre + model.geom_size[self._occluders, :2]
+        self._rects = [tuple(r) for r in np.concatenate([self._box_lo, self._box_hi], 1).tolist()]
+        # Column j's centre lies at ux_j = ((2 j + 1) / width - 1) tan_x: fractional column = ux * scale + shift.
+        self._column_scale, self._column_shift = width / (2 * self._tan_x), (width - 1) / 2
 
     @staticmethod
     def _check_occluders(model: mujoco.MjModel, occluders: np.ndarray) -> tuple[float, float]:
@@ -174,31 +178,52 @@ class ViewCuller:
 
     def _keep_slivers(self, hidden: np.ndarray, culled: np.ndarray, reach: np.ndarray, eye: np.ndarray,
                       fx: float, fy: float) -> None:
-        """Un-hide occluders no column ray hit that may still cover part of a pixel.
+        """Un-hide occluders no column ray hit that may still cover a pixel centre.
 
-        A thin wall seen end-on (DeepMind Lab's walls are 0.02 cells thick) can fall
-        between two column rays and still reach a pixel. An occluder stays drawn unless
-        every column within its angular span (plus half a column) meets a wall nearer
-        than the occluder's nearest point (every column, for one reaching behind the eye).
+        Frames are not multisampled, so a wall reaches a pixel only if it covers the
+        pixel's centre, which lies on its column's ray. A wall no column ray hit either
+        lies between two columns' centres (a thin wall seen end-on: DeepMind Lab's walls
+        are 0.02 cells thick) and covers no pixel, or some column crossing it met a
+        nearer wall first. It stays drawn if a column centre lies within
+        ``SLIVER_MARGIN`` pixels of its angular span (the rasteriser's rounding) and
+        that column's first wall is not nearer than the wall's nearest point (ties);
+        every column counts for a wall reaching behind the eye.
         """
-        idx = np.flatnonzero(hidden[self._occluders] & ~culled[self._occluders])
-        if not idx.size:
+        occluders = self._occluders
+        candidates = np.flatnonzero(hidden[occluders] & ~culled[occluders]).tolist()
+        if not candidates:
             return
-        lo, hi = self._box_lo[idx], self._box_hi[idx]
-        corners = np.stack([np.stack([lo[:, 0], lo[:, 1]], 1), np.stack([lo[:, 0], hi[:, 1]], 1),
-                            np.stack([hi[:, 0], lo[:, 1]], 1), np.stack([hi[:, 0], hi[:, 1]], 1)], 1)
-        rel = corners - eye[:2]
-        forward = rel[..., 0] * fx + rel[..., 1] * fy
-        right = rel[..., 0] * fy - rel[..., 1] * fx
-        behind = (forward <= 1e-6).any(axis=1)
-        ux = right / np.where(forward > 1e-6, forward, 1.0)
-        pitch = SLIVER_MARGIN * 2 * self._tan_x / self._width  # the margin, in units of rightward offset
-        spans = ((self._ux >= ux.min(axis=1)[:, None] - pitch) & (self._ux <= ux.max(axis=1)[:, None] + pitch)
-                 | behind[:, None])  # reaching behind the eye: it may span any column
-        gap = np.maximum(np.maximum(lo - eye[:2], eye[:2] - hi), 0.0)
-        nearest = np.hypot(gap[:, 0], gap[:, 1])
-        keep = (spans & (reach >= nearest[:, None])).any(axis=1)
-        hidden[self._occluders[idx[keep]]] = False
+        # Python floats: a handful of candidates a frame (6.5 on static_small), where numpy's
+        # per-call overhead would cost three times as much (115 -> 36 us).
+        ex, ey = float(eye[0]), float(eye[1])
+        scale, lo_shift, hi_shift = self._column_scale, self._column_shift - SLIVER_MARGIN, \
+            self._column_shift + SLIVER_MARGIN
+        last_column = self._width - 1
+        columns, keep = None, []
+        for i in candidates:
+            x0, y0, x1, y1 = self._rects[i]
+            x0, x1, y0, y1 = x0 - ex, x1 - ex, y0 - ey, y1 - ey  # the box relative to the eye
+            lo, hi, behind = math.inf, -math.inf, False
+            for x, y in ((x0, y0), (x0, y1), (x1, y0), (x1, y1)):
+                forward = x * fx + y * fy
+                if forward <= 1e-6:
+                    behind = True
+                    break
+                ux = (x * fy - y * fx) / forward  # rightward offset per unit forward
+                lo, hi = min(lo, ux), max(hi, ux)
+            if behind:
+                first, last = 0, last_column
+            else:
+                first = max(math.ceil(lo * scale + lo_shift), 0)
+                last = min(math.floor(hi * scale + hi_shift), last_column)
+                if first > last:
+                    continue
+            if columns is None:
+                columns = reach.tolist()
+            if max(columns[first:last + 1]) >= math.hypot(max(x0, -x1, 0.0), max(y0, -y1, 0.0)):
+                keep.append(i)
+        if keep:
+            hidden[occluders[keep]] = False
 
     def _column_reach(self, data: mujoco.MjData, eye: np.ndarray, fx: float,
                       fy: float) -> tuple[np.ndarray, np.ndarray]:

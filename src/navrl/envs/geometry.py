@@ -21,6 +21,8 @@ with +y up reads like the file; the layout's lower-left corner is ``(0, 0)``.
 from __future__ import annotations
 
 import dataclasses
+import functools
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -56,7 +58,7 @@ class Axis:
         lo = np.arange(n) * float(size)
         return cls(lo, lo + size, lo, lo + size, float(size))
 
-    @property
+    @functools.cached_property
     def length(self) -> float:
         return float(self.hi[-1])
 
@@ -72,7 +74,7 @@ class Axis:
         line = round(u)
         if abs(u - line) <= WALL_THICKNESS / 2:
             return min(max(2 * int(line), 0), n - 1)
-        return min(max(2 * int(np.floor(u)) + 1, 1), n - 2)
+        return min(max(2 * math.floor(u) + 1, 1), n - 2)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -251,21 +251,24 @@ class MazeEnv(EnvBase):
         """One agent step with ``action``; observation, reward and flags go to row ``i`` of ``out``."""
         model, data = self.model, self.data
         forward, strafe, turn = ACTIONS[action].tolist()
+        norm = math.hypot(forward, strafe)
+        if norm:
+            forward, strafe = forward / norm, strafe / norm  # the commanded direction, agent frame
         motion = self.config.motion
         yaw_rate = turn * motion.turn_rate  # look: a fixed rate, no inertia
+        qpos, qvel = data.qpos, data.qvel
         reward, goal, respawned, fruit = 0.0, False, False, False
         env_steps = self._clock.env_steps
         for _ in range(self.config.action_repeat):
             # ioquake3's frame: the command sets the velocity (look: no inertia), then
             # MuJoCo moves the agent for the frame and its contacts stop it at the walls.
-            yaw = float(data.qpos[2])
-            cos, sin = math.cos(yaw), math.sin(yaw)
-            wish_x, wish_y = forward * cos - strafe * sin, forward * sin + strafe * cos
-            norm = math.hypot(wish_x, wish_y)
+            wish_x = wish_y = 0.0
             if norm:
-                wish_x, wish_y = wish_x / norm, wish_y / norm
-            vx, vy, _ = data.qvel.tolist()
-            data.qvel[:] = (*motion.walk(vx, vy, wish_x, wish_y), yaw_rate)
+                yaw = float(qpos[2])
+                cos, sin = math.cos(yaw), math.sin(yaw)
+                wish_x, wish_y = forward * cos - strafe * sin, forward * sin + strafe * cos
+            vx, vy = motion.walk(float(qvel[0]), float(qvel[1]), wish_x, wish_y)
+            qvel[0], qvel[1], qvel[2] = vx, vy, yaw_rate
             mujoco.mj_step(model, data, self.config.substeps)
             env_steps += 1
             r, g, s, f = self._collect()
@@ -355,9 +358,9 @@ class MazeEnv(EnvBase):
                respawned: bool, fruit: bool, reset_loops: bool, truncated: bool) -> None:
         """Writes the observation, targets, truth and step flags of the current state to row ``i``."""
         layout = self.layout
-        x, y, yaw = self.data.qpos
+        x, y, yaw = self.data.qpos.tolist()  # Python floats: cheaper than numpy scalars below
         cos, sin = math.cos(yaw), math.sin(yaw)
-        vx, vy, wz = self.data.qvel
+        vx, vy, wz = self.data.qvel.tolist()
         position = np.array([x, y])
         loop = self._loops.reset(position) if reset_loops else self._loops.update(position)
         self._render(out.pixels[i], None if out.depth_image is None else out.depth_image[i])

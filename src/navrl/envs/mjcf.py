@@ -13,7 +13,9 @@ the agent step: 704 -> 778 agent steps/s on static_small).
 
 from __future__ import annotations
 
+import importlib
 import os
+import sys
 
 import numpy as np
 
@@ -79,12 +81,35 @@ def wall_rects(layout: Layout) -> np.ndarray:
 
 
 def _mjcf():
-    # dm_control picks an OpenGL backend when it is imported (from MUJOCO_GL, else GLFW,
-    # which warns without a display). navrl renders through its own EGL context
-    # (navrl.envs.camera); the same default here keeps dm_control from loading GLFW.
-    os.environ.setdefault("MUJOCO_GL", "egl")
-    from dm_control import mjcf
+    """``dm_control.mjcf``, imported without dm_control's renderer.
 
+    dm_control picks and initialises an OpenGL backend when first imported (for EGL, a
+    headless display; without MUJOCO_GL, GLFW, which warns without a display). navrl
+    renders through its own EGL context (``navrl.envs.camera``), and with dm_control's
+    display initialised before it every frame took twice as long on software EGL
+    (render and read-back 0.33 -> 0.65 ms on static_small). So dm_control is imported
+    with its renderer off, and picks its backend the first time something renders
+    through it. A process that imported dm_control first keeps it as it was.
+    """
+    if "dm_control._render" in sys.modules:
+        from dm_control import mjcf
+
+        return mjcf
+    backend = os.environ.get("MUJOCO_GL")
+    os.environ["MUJOCO_GL"] = "disable"
+    try:
+        from dm_control import _render, mjcf
+    finally:
+        if backend is None:
+            del os.environ["MUJOCO_GL"]
+        else:
+            os.environ["MUJOCO_GL"] = backend
+
+    def renderer(*args, **kwargs):
+        importlib.reload(_render)  # chooses (and initialises) the backend MUJOCO_GL names now
+        return _render.Renderer(*args, **kwargs)
+
+    _render.Renderer = renderer
     return mjcf
 
 
