@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
 from types import ModuleType
 
 import pytest
@@ -15,6 +17,14 @@ def test_every_registered_maze_has_its_references() -> None:
         assert scripted_score is not None and random_score is not None, maze
         assert scripted_score > random_score, maze
     assert known_scores("my_layout.txt") == (None, None)
+
+
+def test_registered_references_are_the_benchmarks_measurements() -> None:
+    """``python benchmarks/references.py`` wrote them; the registry carries the same values."""
+    measured = json.loads((Path(__file__).parents[2] / "benchmarks/results/references.json").read_text())
+    assert set(measured) == set(MAZES)
+    for maze, row in measured.items():
+        assert known_scores(maze) == (row["random_score"], row["scripted_score"]), maze
 
 
 @pytest.mark.slow

@@ -28,16 +28,15 @@ class MazeEntry:
 
 
 MAZES: dict[str, MazeEntry] = {
-    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0", 7.62, 138.0),
-    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0", 5.75, 177.2),
-    "static_large": MazeEntry("static_large.txt", False, 9000, "navrl/StaticLarge-v0", 1.5, 260.8),
-    "random_goal_large": MazeEntry("static_large.txt", True, 9000, "navrl/RandomGoalLarge-v0", 1.25, 104.5),
-    "i_maze": MazeEntry("i_maze.txt", True, 3600, "navrl/IMaze-v0", 4.1, 90.7),
-    "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0", 0.17, 15.2),
-    "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0", 12.05,
-                                    189.7),
-    "tiny": MazeEntry("tiny.txt", False, 1200, "navrl/Tiny-v0", 7.18, 133.0),
-    "hidden_goal": MazeEntry("hidden_goal.txt", False, 1800, "navrl/HiddenGoal-v0", 2.87, 70.6),
+    "static_small": MazeEntry("static_small.txt", False, 3600, "navrl/StaticSmall-v0", 3.69, 143.9),
+    "random_goal_small": MazeEntry("static_small.txt", True, 3600, "navrl/RandomGoalSmall-v0", 6.82, 164.7),
+    "static_large": MazeEntry("static_large.txt", False, 9000, "navrl/StaticLarge-v0", 1.6, 256.0),
+    "random_goal_large": MazeEntry("static_large.txt", True, 9000, "navrl/RandomGoalLarge-v0", 3.95, 277.0),
+    "i_maze": MazeEntry("i_maze.txt", True, 3600, "navrl/IMaze-v0", 8.85, 277.3),
+    "seek_avoid": MazeEntry("seek_avoid.txt", False, 1200, "navrl/SeekAvoid-v0", 0.57, 13.9),
+    "stairway_to_melon": MazeEntry("stairway_to_melon.txt", False, 3600, "navrl/StairwayToMelon-v0", 8.0, 78.4),
+    "tiny": MazeEntry("tiny.txt", False, 1200, "navrl/Tiny-v0", 10.0, 140.0),
+    "hidden_goal": MazeEntry("hidden_goal.txt", False, 1800, "navrl/HiddenGoal-v0", 6.05, 137.0),
 }
 PROCEDURAL = "procedural"
 # Episode length of procedural mazes scales with their cell count: 72 env steps per

@@ -1,0 +1,79 @@
+"""Learning on the earlier (thick-walled) world beside DeepMind Lab's scale: take-off and AUC per run.
+
+``python benchmarks/before_after.py OLD_DIR NEW_DIR [--out FILE.md]`` reads the
+``learning.json`` of two result directories of ``benchmarks/learning.py`` (the same
+maze, agents and seeds) and writes a markdown table: per agent and seed, the take-off
+step (``navrl.report.takeoff.takeoff_step`` at 5 x the random score measured in that
+directory, each world against its own) and the AUC and final score, also as a
+fraction of that world's scripted score, which puts the two worlds' scales side by side.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from navrl.report.takeoff import TAKEOFF_FACTOR, takeoff_step
+
+
+def _rows(path: Path) -> tuple[dict, dict[tuple[str, int], dict]]:
+    data = json.loads((path / "learning.json").read_text())
+    return data, {(run["agent"], int(run["seed"])): run for run in data["runs"]}
+
+
+def _takeoff(run: dict, random_score: float) -> int | None:
+    curve = run["curve"]
+    steps = np.array([point[0] for point in curve])
+    values = np.array([point[1] for point in curve])
+    return takeoff_step(steps, values, TAKEOFF_FACTOR * random_score)
+
+
+def _steps(value: int | None) -> str:
+    return "never" if value is None else f"{value / 1000:.0f}k"
+
+
+def table(old_dir: Path, new_dir: Path) -> str:
+    old, old_runs = _rows(old_dir)
+    new, new_runs = _rows(new_dir)
+    lines = [
+        f"Earlier world: `{old_dir}` (random {old['random_return']:.2f}, scripted {old['scripted_return']:.1f}); "
+        f"DeepMind Lab's scale: `{new_dir}` (random {new['random_return']:.2f}, "
+        f"scripted {new['scripted_return']:.1f}). Take-off: the first 50k agent steps averaging "
+        f"{TAKEOFF_FACTOR:g} x that world's random score.",
+        "",
+        "| agent | seed | take-off, earlier | take-off, DMLab scale | AUC, earlier | AUC, DMLab scale "
+        "| final (% of scripted), earlier | final (% of scripted), DMLab scale |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for key in sorted(set(old_runs) | set(new_runs)):
+        cells = []
+        for data, runs in ((old, old_runs), (new, new_runs)):
+            run = runs.get(key)
+            if run is None:
+                cells.append(("-", "-", "-"))
+                continue
+            scripted = data["scripted_return"]
+            cells.append((_steps(_takeoff(run, data["random_return"])), f"{run['auc']:.1f}",
+                          f"{run['final_score']:.1f} ({100 * run['final_score'] / scripted:.0f} %)"))
+        (t0, a0, f0), (t1, a1, f1) = cells
+        lines.append(f"| {key[0]} | {key[1]} | {t0} | {t1} | {a0} | {a1} | {f0} | {f1} |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("old", type=Path)
+    parser.add_argument("new", type=Path)
+    parser.add_argument("--out", type=Path, default=None)
+    args = parser.parse_args()
+    text = table(args.old, args.new)
+    if args.out:
+        args.out.write_text(text)
+    print(text, end="")
+
+
+if __name__ == "__main__":
+    main()
