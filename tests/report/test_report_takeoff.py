@@ -9,6 +9,7 @@ import pytest
 
 from navrl.cli.report import main
 from navrl.report import make_report
+from navrl.envs.registry import known_scores
 from navrl.report.takeoff import takeoff_step, takeoff_threshold
 
 GRID = np.arange(1, 11) * 12_500  # ten 12.5k windows
@@ -39,8 +40,8 @@ def test_windows_without_episodes_are_left_out_of_the_mean() -> None:
 
 
 def test_threshold_is_a_multiple_of_the_registered_random_score() -> None:
-    assert takeoff_threshold("hidden_goal") == pytest.approx(5 * 2.87)
-    assert takeoff_threshold("tiny", 2.0) == pytest.approx(2 * 7.18)
+    assert takeoff_threshold("hidden_goal") == pytest.approx(5 * known_scores("hidden_goal")[0])
+    assert takeoff_threshold("tiny", 2.0) == pytest.approx(2 * 10.0)  # tiny's random score: 10.0
     assert takeoff_threshold("layouts/mine.txt") is None
     assert takeoff_step(GRID, np.full(10, 99.0), None) is None
 
@@ -51,17 +52,17 @@ def _runs_csv(path):
 
 
 def test_runs_csv_has_the_takeoff_of_each_run(tmp_path, make_run) -> None:
-    # tiny's random score is 7.18: five times it is 35.9.
-    make_run(tmp_path / "runs" / "learns", curve=[(25_000, 0.0), (50_000, 40.0), (75_000, 40.0), (100_000, 40.0)],
+    # tiny's random score is 10.0: five times it is 50.
+    make_run(tmp_path / "runs" / "learns", curve=[(25_000, 0.0), (50_000, 60.0), (75_000, 60.0), (100_000, 60.0)],
              window=25_000)
     make_run(tmp_path / "runs" / "flat", curve=[(25_000, 8.0), (50_000, 8.0)], window=25_000)
     make_run(tmp_path / "runs" / "mine", maze="layouts/mine.txt", curve=[(50_000, 99.0), (100_000, 99.0)])
     make_report([tmp_path / "runs"], tmp_path / "out", formats=["png"])
     rows = _runs_csv(tmp_path / "out" / "runs.csv")
-    assert rows["learns"]["takeoff_steps"] == "75000"  # (25k, 75k] holds 40, 40; at 50k 0 and 40 give 20
+    assert rows["learns"]["takeoff_steps"] == "75000"  # (25k, 75k] holds 60, 60; at 50k 0 and 60 give 30
     assert rows["flat"]["takeoff_steps"] == "" and rows["mine"]["takeoff_steps"] == ""
     main([str(tmp_path / "runs"), "--out", str(tmp_path / "half"), "--formats", "svg", "--takeoff-factor", "2.5"])
-    assert _runs_csv(tmp_path / "half" / "runs.csv")["learns"]["takeoff_steps"] == "50000"  # 20 >= 17.95
+    assert _runs_csv(tmp_path / "half" / "runs.csv")["learns"]["takeoff_steps"] == "50000"  # 30 >= 25
 
 
 def test_takeoff_factor_must_be_positive(tmp_path, make_run, capsys) -> None:

@@ -50,10 +50,10 @@ def test_end_of_run_names_the_references_and_the_next_commands(tmp_path, monkeyp
     summary = json.loads((run / "summary.json").read_text())
     assert "note" not in summary and summary["final_score"] is not None
     # tiny's registered references (navrl.envs.registry), whatever the options of the run
-    assert (summary["random_score"], summary["scripted_score"]) == (7.18, 133.0)
+    assert (summary["random_score"], summary["scripted_score"]) == (10.0, 140.0)
     out = capsys.readouterr().out
     assert f"final score {summary['final_score']:.1f} per episode" in out
-    assert "uniform random 7.2, scripted controller 133.0" in out
+    assert "uniform random 10.0, scripted controller 140.0" in out
     assert f"navrl-eval run_dir={run}" in out and f"navrl-report {run}" in out
     from matplotlib.image import imread
     assert imread(run / "curve.png").shape[2] in (3, 4)
