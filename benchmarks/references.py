@@ -21,7 +21,7 @@ from learning import random_return, scripted_return  # noqa: E402
 
 import navrl  # noqa: E402
 from navrl.envs.controller import run_episode  # noqa: E402
-from navrl.envs.registry import MAZES  # noqa: E402
+from navrl.envs.registry import MAZES, resolve_layout  # noqa: E402
 
 LARGE = ("static_large", "random_goal_large")
 
@@ -43,7 +43,7 @@ def measure(maze: str) -> dict:
     random_episodes = 20 if maze in LARGE else 40
     row = {"random_score": round(random_return(maze, random_episodes), 2), "random_episodes": random_episodes,
            "scripted_score": round(scripted_return(maze, 10), 1), "scripted_episodes": 10}
-    if MAZES[maze].random_goal or navrl.make_env(maze).layout.goals:
+    if MAZES[maze].random_goal or resolve_layout(maze)[0].goals:
         row["scripted_seconds_per_goal"] = round(seconds_per_goal(maze, 4), 2)
     row["wall_s"] = round(time.perf_counter() - start, 1)
     return row

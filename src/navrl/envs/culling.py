@@ -109,9 +109,9 @@ class ViewCuller:
         self._filter_hits = bool((in_ray_groups & self._others).any())
         self._box_centre = model.geom_pos[self._occluders, :2]
         self._box_reach = model.geom_size[self._occluders, :2] + _DISTANCE_MARGIN
-        self._box_lo = self._box_centre - model.geom_size[self._occluders, :2]
-        self._box_hi = self._box_centre + model.geom_size[self._occluders, :2]
-        self._rects = [tuple(r) for r in np.concatenate([self._box_lo, self._box_hi], 1).tolist()]
+        half = model.geom_size[self._occluders, :2]
+        # (x0, y0, x1, y1) per occluder, as Python floats for the sliver check.
+        self._rects = [tuple(r) for r in np.concatenate([self._box_centre - half, self._box_centre + half], 1).tolist()]
         # Column j's centre lies at ux_j = ((2 j + 1) / width - 1) tan_x: fractional column = ux * scale + shift.
         self._column_scale, self._column_shift = width / (2 * self._tan_x), (width - 1) / 2
 
