@@ -4,7 +4,8 @@
 ``learning.json`` of two result directories of ``benchmarks/learning.py`` (the same
 maze, agents and seeds) and writes a markdown table: per agent and seed, the take-off
 step (``navrl.report.takeoff.takeoff_step`` at 5 x the random score measured in that
-directory, each world against its own) and the AUC and final score, also as a
+directory, each world against its own), the step it first reaches half of that world's
+scripted score, and the AUC and final score, also as a
 fraction of that world's scripted score, which puts the two worlds' scales side by side.
 """
 
@@ -18,17 +19,20 @@ import numpy as np
 
 from navrl.report.takeoff import TAKEOFF_FACTOR, takeoff_step
 
+#: The second bar, a fraction of each world's scripted score: the same level of play on both scales.
+HALF = 0.5
+
 
 def _rows(path: Path) -> tuple[dict, dict[tuple[str, int], dict]]:
     data = json.loads((path / "learning.json").read_text())
     return data, {(run["agent"], int(run["seed"])): run for run in data["runs"]}
 
 
-def _takeoff(run: dict, random_score: float) -> int | None:
+def _takeoff(run: dict, threshold: float) -> int | None:
     curve = run["curve"]
     steps = np.array([point[0] for point in curve])
     values = np.array([point[1] for point in curve])
-    return takeoff_step(steps, values, TAKEOFF_FACTOR * random_score)
+    return takeoff_step(steps, values, threshold)
 
 
 def _steps(value: int | None) -> str:
@@ -42,24 +46,27 @@ def table(old_dir: Path, new_dir: Path) -> str:
         f"Earlier world: `{old_dir}` (random {old['random_return']:.2f}, scripted {old['scripted_return']:.1f}); "
         f"DeepMind Lab's scale: `{new_dir}` (random {new['random_return']:.2f}, "
         f"scripted {new['scripted_return']:.1f}). Take-off: the first 50k agent steps averaging "
-        f"{TAKEOFF_FACTOR:g} x that world's random score.",
+        f"{TAKEOFF_FACTOR:g} x that world's random score; half scripted: the first 50k averaging half "
+        "that world's scripted score (a bar on the same scale in both worlds).",
         "",
-        "| agent | seed | take-off, earlier | take-off, DMLab scale | AUC, earlier | AUC, DMLab scale "
+        "| agent | seed | take-off, earlier | take-off, DMLab scale | half scripted, earlier "
+        "| half scripted, DMLab scale | AUC, earlier | AUC, DMLab scale "
         "| final (% of scripted), earlier | final (% of scripted), DMLab scale |",
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for key in sorted(set(old_runs) | set(new_runs)):
         cells = []
         for data, runs in ((old, old_runs), (new, new_runs)):
             run = runs.get(key)
             if run is None:
-                cells.append(("-", "-", "-"))
+                cells.append(("-", "-", "-", "-"))
                 continue
             scripted = data["scripted_return"]
-            cells.append((_steps(_takeoff(run, data["random_return"])), f"{run['auc']:.1f}",
+            cells.append((_steps(_takeoff(run, TAKEOFF_FACTOR * data["random_return"])),
+                          _steps(_takeoff(run, HALF * scripted)), f"{run['auc']:.1f}",
                           f"{run['final_score']:.1f} ({100 * run['final_score'] / scripted:.0f} %)"))
-        (t0, a0, f0), (t1, a1, f1) = cells
-        lines.append(f"| {key[0]} | {key[1]} | {t0} | {t1} | {a0} | {a1} | {f0} | {f1} |")
+        (t0, h0, a0, f0), (t1, h1, a1, f1) = cells
+        lines.append(f"| {key[0]} | {key[1]} | {t0} | {t1} | {h0} | {h1} | {a0} | {a1} | {f0} | {f1} |")
     return "\n".join(lines) + "\n"
 
 

@@ -147,11 +147,28 @@ def fake_env(request: pytest.FixtureRequest) -> FakeMazeEnv:
     return FakeMazeEnv(width=width, height=height)
 
 
-@pytest.fixture(scope="session")
-def learning_benchmark() -> ModuleType:
-    """``benchmarks/learning.py`` imported as a module (it is a script, not part of the package)."""
-    path = Path(__file__).resolve().parents[1] / "benchmarks" / "learning.py"
-    spec = importlib.util.spec_from_file_location("learning", path)
+def benchmark_script(name: str) -> ModuleType:
+    """``benchmarks/<name>.py`` imported as a module (the scripts there are not part of the package)."""
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+@pytest.fixture(scope="session")
+def learning_benchmark() -> ModuleType:
+    """``benchmarks/learning.py`` as a module."""
+    return benchmark_script("learning")
+
+
+@pytest.fixture(scope="session")
+def experiments_script() -> ModuleType:
+    """``benchmarks/experiments.py`` (the lab record's index) as a module."""
+    return benchmark_script("experiments")
+
+
+@pytest.fixture(scope="session")
+def results_doc_script() -> ModuleType:
+    """``benchmarks/results_doc.py`` (docs/results.md and the README's table) as a module."""
+    return benchmark_script("results_doc")

@@ -2,8 +2,8 @@
 # hidden_goal: the trainer of the hidden_goal runs where the paper's order showed,
 # 1M agent steps with `trainer=batched` and chunks of 40 over 4 envs: the
 # defaults' 160 agent steps per update, the LSTMs trained through 40 steps instead of
-# 10 (docs/training.md, "Learning on hidden_goal", "The three agents with chunks of
-# 40"). The paper's baselines add agent.options.reward_clip=true.
+# 10 (docs/experiments.md#2026-12-18-hidden_goal-and-tiny--chunks-of-40-over-4-envs).
+# The paper's baselines add agent.options.reward_clip=true.
 defaults:
   - override /maze: hidden_goal
   - override /trainer: batched

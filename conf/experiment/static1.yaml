@@ -1,7 +1,9 @@
 # @package _global_
-# static1: Nav A3C+D2 on static_small (the paper's Static 1) as it learned here, 3M
-# agent steps with `trainer=batched` and two changes to its defaults (docs/training.md,
-# "Learning on static_small"). Both seeds passed half of the scripted score.
+# static1: Nav A3C+D2 on static_small (the paper's Static 1), 3M agent steps with
+# `trainer=batched` and two changes to its defaults, chosen on the earlier world
+# (docs/experiments.md#2026-12-17-static_small-static-1--a-weaker-entropy-bonus-and-the-learned-agent-tested).
+# On DeepMind Lab's scale seed 0 ends at 85 % of the scripted score
+# (benchmarks/results/learning/static_small-dmlab).
 defaults:
   - override /maze: static_small
   - override /trainer: batched

@@ -8,7 +8,7 @@ trainer:
   total_steps: 150000
   chunk_len: 10          # ours; paper (A3C): 50 or 75 per worker update. 16 x 10 = 160 steps per update
                          # on hidden_goal 40 over 4 envs learned Nav A3C+D2 sooner and the baselines later:
-                         # experiment=hidden_goal sets them (docs/training.md)
+                         # experiment=hidden_goal sets them (docs/experiments.md#2026-12-18-hidden_goal-and-tiny--chunks-of-40-over-4-envs)
   lr: 3e-4               # ours, for Adam (the paper's RMSProp range is [1e-4, 5e-4])
   anneal_lr: true
   optimizer: adam        # ours (docs/training.md, "Defaults"); rmsprop = A3C's shared RMSProp
@@ -26,5 +26,7 @@ trainer:
 loss:
   entropy_coeff: 1e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour;
                          # on static_small 3e-3 (and anneal_lr: false) learned where 1e-2 did not, and did
-                         # worse on tiny: experiment=static1 sets them (docs/training.md)
-  beta_d2: 0.1           # ours, below the paper's {1, 3.33, 10}: learned hidden_goal far better (docs/training.md)
+                         # worse on tiny: experiment=static1 sets them
+                         # (docs/experiments.md#2026-12-17-to-12-18-the-static-1-settings-on-tiny-and-hidden_goal)
+  beta_d2: 0.1           # ours, below the paper's {1, 3.33, 10}: learned hidden_goal far better
+                         # (docs/experiments.md#2026-12-16-hidden_goal--the-depth-losss-weight-three-seeds-each)

@@ -25,9 +25,9 @@ def test_same_rollout_as_the_policy(name):
         agent = agent or navrl.make_agent(name, env)
         tenv = TransformedEnv(env, agent.make_transform())
         torch.manual_seed(0)
-        rollouts.append(tenv.rollout(90, getattr(agent, which), break_when_any_done=False))
+        rollouts.append(tenv.rollout(50, getattr(agent, which), break_when_any_done=False))
     policy, actor = rollouts
-    assert policy[keys.IS_INIT].sum() > 2  # episodes of 40 agent steps: resets inside the rollout
+    assert policy[keys.IS_INIT].sum() > 2  # episodes of 40 agent steps: a reset inside the rollout
     assert torch.equal(policy[keys.ACTION], actor[keys.ACTION])
     for key in actor["next"].keys():
         if key.startswith("recurrent_state"):

@@ -43,7 +43,11 @@ def test_report_writes_figures_and_tables_with_known_values(tmp_path, make_run) 
     runs = _csv(out / "runs.csv")
     assert len(runs) == 10 and sum(r["status"] == "failed" for r in runs) == 1
     assert "## Table 1" in report.markdown and "![tiny: top-5 learning curves](curves_tiny.png)" in report.markdown
-    assert (out / "report.md").read_text() == report.markdown and len(report.files) == 14
+    assert (out / "report.md").read_text() == report.markdown and len(report.files) == 15
+    # the paper's Table 1 value beside ours where it ran the maze and agent: Nav A3C+D2 on Static 1
+    paper = (out / "paper.md").read_text()
+    assert "| **Static 1** | Nav A3C+D2 | 1 | 1.0 (104.3) | 1.0 (119) | — (100/100) |" in paper
+    assert "| **tiny** | FF A3C | 2 | 1.5 | 2.0 | — |" in paper  # not the paper's maze: ours alone
 
 
 def test_top5_mean_curve_is_drawn_from_the_known_curves(tmp_path, make_run) -> None:
@@ -67,7 +71,7 @@ def test_cli_writes_the_report(tmp_path, make_run, capsys) -> None:
     main([str(tmp_path / "runs" / "sweep_d2"), str(tmp_path / "runs" / "big"), "--out", str(tmp_path / "out"),
           "--top", "3", "--formats", "svg"])
     printed = capsys.readouterr().out
-    assert "| **tiny** | Nav A3C+D2 | 6 | 5.0 |" in printed and "wrote 10 files" in printed
+    assert "| **tiny** | Nav A3C+D2 | 6 | 5.0 |" in printed and "wrote 11 files" in printed
     assert (tmp_path / "out" / "curves_tiny.svg").exists() and not (tmp_path / "out" / "curves_tiny.png").exists()
 
 

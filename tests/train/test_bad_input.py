@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import shutil
+from pathlib import Path
+
 import pytest
 import torch
 
@@ -60,11 +63,13 @@ def test_the_hydra_tree_reports_unknown_trainer_keys() -> None:
 
 
 @pytest.fixture(scope="module")
-def trained(tmp_path_factory):
-    """A run directory with a 40-step checkpoint of Nav A3C+D2 at 32 px."""
-    run = tmp_path_factory.mktemp("run")
-    train(_config(), run)
-    return run
+def trained(small_run, tmp_path_factory):
+    """A copy of the session's small run (tests/train/conftest.py): a 200-step checkpoint of Nav A3C+D2 at 32 px.
+
+    Its settings are ``_config()``'s wherever a resume compares them (maze, agent, trainer,
+    optimizer, curve window).
+    """
+    return Path(shutil.copytree(small_run, tmp_path_factory.mktemp("trained") / "run"))
 
 
 def test_resuming_with_another_agent_is_refused_and_the_run_is_kept(trained, tmp_path) -> None:
@@ -87,7 +92,7 @@ def test_loading_into_another_agent_or_env_names_the_difference(trained) -> None
     other = navrl.make_env("tiny", seed=0, **{**MAZE["options"], "depth_shape": (4, 8)})
     with pytest.raises(CheckpointError, match=r"parameter heads.depth_d2.* has shape .* the env differs"):
         load_checkpoint(path, agent=make_agent("nav_a3c_d2", other))
-    assert load_checkpoint(path, agent=make_agent("nav_a3c_d2", env))["counters"]["agent_steps"] == 40
+    assert load_checkpoint(path, agent=make_agent("nav_a3c_d2", env))["counters"]["agent_steps"] == 200
 
 
 def test_a_file_that_is_no_checkpoint_is_named(tmp_path) -> None:

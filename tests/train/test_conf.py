@@ -38,13 +38,34 @@ def test_groups_cover_every_maze_and_agent() -> None:
     assert {"csv", "tensorboard", "wandb", "mlflow"} <= {p.stem for p in (CONF / "logger").glob("*.yaml")}
 
 
+def _check_pair(maze: str, agent: str) -> None:
+    cfg = _train_config([f"maze={maze}", f"agent={agent}", "trainer=a3c"])
+    assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == (maze, agent, "a3c")
+    assert cfg.maze.kwargs()["width"] == 84 and "episode_steps" not in cfg.maze.kwargs()
+    assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False, "reward_scale": None}
+
+
+@pytest.mark.parametrize("maze", maze_names())
+def test_every_maze_and_every_agent_compose(hydra_conf, maze: str) -> None:
+    # The maze and agent groups do not interpolate each other's values: each maze with one agent,
+    # and (once) each agent with one maze, composes what the pairs would (all pairs: slow, below).
+    _check_pair(maze, "nav_a3c_d2")
+    if maze == "tiny":
+        for agent in AGENTS:
+            _check_pair(maze, agent)
+
+
+def test_the_maze_and_agent_groups_do_not_refer_to_each_other() -> None:
+    for group, other in (("maze", "agent"), ("agent", "maze")):
+        for path in (CONF / group).glob("*.yaml"):
+            assert "${" + other not in path.read_text(), path
+
+
+@pytest.mark.slow  # by default: test_every_maze_and_every_agent_compose
 @pytest.mark.parametrize("maze", maze_names())
 def test_every_maze_agent_pair_composes(hydra_conf, maze: str) -> None:
     for agent in AGENTS:
-        cfg = _train_config([f"maze={maze}", f"agent={agent}", "trainer=a3c"])
-        assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == (maze, agent, "a3c")
-        assert cfg.maze.kwargs()["width"] == 84 and "episode_steps" not in cfg.maze.kwargs()
-        assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False, "reward_scale": None}
+        _check_pair(maze, agent)
 
 
 def test_defaults_and_overrides(hydra_conf) -> None:

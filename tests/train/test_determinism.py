@@ -6,6 +6,7 @@ import contextlib
 import io
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import torch
@@ -22,16 +23,32 @@ def _config(trainer: str, seed: int = 0) -> TrainConfig:
                        checkpoint_every=10_000, progress=False, logger="", seed=seed)
 
 
-@pytest.mark.parametrize("trainer", ["batched", pytest.param("a3c", marks=pytest.mark.slow)])
+def _same_run(runs: list[Path], lines: int) -> None:
+    """Runs 0 and 1 (seed 0) wrote the same curve of ``lines`` lines and the same parameters; run 2 (seed 1) others."""
+    curves = [(run / "curve.csv").read_text() for run in runs]
+    models = [load_checkpoint(checkpoint_path(run))["model"] for run in runs]
+    assert curves[0] == curves[1] and len(curves[0].splitlines()) == lines
+    assert all(torch.equal(models[0][k], models[1][k]) for k in models[0])
+    assert not all(torch.equal(models[0][k], models[2][k]) for k in models[0])
+
+
+def test_two_batched_runs_with_one_seed_are_identical(tmp_path, small_run, small_config) -> None:
+    # The first run is the session's small run (tests/train/conftest.py: 200 agent steps,
+    # 5 updates, windows of 100), trained earlier in this process; the same settings again,
+    # and with seed 1.
+    runs = [small_run, tmp_path / "b", tmp_path / "other-seed"]
+    train(small_config(200, logger="csv"), runs[1])
+    train(small_config(200, seed=1, logger="csv"), runs[2])
+    _same_run(runs, 1 + 200 // 100)
+
+
+@pytest.mark.slow  # the batched trainer's is by default: test_two_batched_runs_with_one_seed_are_identical
+@pytest.mark.parametrize("trainer", ["batched", "a3c"])
 def test_two_runs_with_one_seed_are_identical(tmp_path, trainer: str) -> None:
     runs = [tmp_path / "a", tmp_path / "b", tmp_path / "other-seed"]
     for run, seed in zip(runs, (0, 0, 1)):
         train(_config(trainer, seed), run)
-    curves = [(run / "curve.csv").read_text() for run in runs]
-    models = [load_checkpoint(checkpoint_path(run))["model"] for run in runs]
-    assert curves[0] == curves[1] and len(curves[0].splitlines()) == 1 + 400 // 50
-    assert all(torch.equal(models[0][k], models[1][k]) for k in models[0])
-    assert not all(torch.equal(models[0][k], models[2][k]) for k in models[0])
+    _same_run(runs, 1 + 400 // 50)
 
 
 _ROLLOUT = """

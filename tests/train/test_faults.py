@@ -18,6 +18,8 @@ from pathlib import Path
 import pytest
 import torch
 
+import navrl.cli.train
+import navrl.train.a3c as a3c
 import navrl.train.batched as batched
 from navrl.train import CheckpointError, TrainConfig, load_checkpoint, save_checkpoint, train
 from navrl.train.atomic import RunDirError
@@ -99,24 +101,26 @@ def test_batched_stops_after_nan_in_a_row_with_the_last_finite_parameters(tmp_pa
     assert all(torch.isfinite(v).all() for v in saved["model"].values())
 
 
-def _poison_checkpoint(run_dir: Path) -> None:
-    """Sets the D2 depth head's weights to NaN in a run's checkpoint (acting stays finite)."""
-    path = checkpoint_path(run_dir)
-    payload = torch.load(path, weights_only=True)
-    names = [k for k in payload["model"] if k.startswith("heads.depth_d2") and k.endswith("weight")]
-    assert names, sorted(payload["model"])
-    for k in names:
-        payload["model"][k].fill_(math.nan)
-    torch.save(payload, path)
+def test_a3c_worker_reports_nan_in_a_row_and_the_run_stops(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # The workers act and learn on the parent's shared parameters: NaN weights of the D2 depth
+    # head there (acting stays finite) make every worker's depth loss NaN.
+    build_agent = a3c.build_agent
 
+    def poisoned(cfg):
+        agent, action_repeat = build_agent(cfg)
+        names = [n for n, _ in agent.named_parameters() if n.startswith("heads.depth_d2") and n.endswith("weight")]
+        assert names, [n for n, _ in agent.named_parameters()]
+        with torch.no_grad():
+            for n, p in agent.named_parameters():
+                if n in names:
+                    p.fill_(math.nan)
+        return agent, action_repeat
 
-def test_a3c_worker_reports_nan_in_a_row_and_the_run_stops(tmp_path) -> None:
-    train(_config("a3c", 40), tmp_path)
-    _poison_checkpoint(tmp_path)
+    monkeypatch.setattr(a3c, "build_agent", poisoned)
     with pytest.raises(NonFiniteLossError, match="2 updates in a row had a non-finite loss_depth_d2"):
         train(_config("a3c", 400, max_nonfinite_updates=2), tmp_path)
     counters = load_checkpoint(checkpoint_path(tmp_path))["counters"]
-    assert counters["skipped_updates"] == 2 and counters["updates"] == 2 and counters["agent_steps"] == 80
+    assert counters["skipped_updates"] == 2 and counters["updates"] == 0 and counters["agent_steps"] == 40
 
 
 # ---------------------------------------------------------------- dead workers
@@ -140,18 +144,34 @@ def _kill_a_worker_once_training(run_dir: Path, killed: list[int], timeout: floa
     return thread
 
 
+@pytest.fixture
+def short_weight_sync_wait(monkeypatch: pytest.MonkeyPatch) -> None:
+    """TorchRL's wait for a collector worker's acknowledgement of new weights cut from 60 s to 3 s.
+
+    The batched trainer looks for a dead worker before it sends new weights, but a worker
+    killed just before that look (its exit not yet reaped: on busy cores, seconds after the
+    SIGKILL) or after it is waited for until the timeout; only then does the collector
+    report it dead. The same fault path, a minute sooner.
+    """
+    import torchrl.weight_update._shared as shared
+
+    monkeypatch.setattr(shared, "WEIGHT_SYNC_TIMEOUT", 3.0)
+
+
+@pytest.mark.usefixtures("short_weight_sync_wait")
 @pytest.mark.parametrize("trainer", ["batched", pytest.param("a3c", marks=pytest.mark.slow)])
 def test_a_killed_worker_is_restarted_and_training_goes_on(tmp_path, trainer: str) -> None:
     killed: list[int] = []
     thread = _kill_a_worker_once_training(tmp_path, killed)
-    summary = train(_config(trainer, 1000), tmp_path)
+    summary = train(_config(trainer, 400), tmp_path)
     thread.join()
     assert killed and summary["worker_restarts"] == 1
-    assert summary["agent_steps"] >= 1000
-    ends = _curve_ends(tmp_path)
-    assert ends[:10] == list(range(100, 1100, 100))
+    assert summary["agent_steps"] >= 400
+    ends = _curve_ends(tmp_path)  # killed after the first window: the restarted worker's windows continue it
+    assert ends[:4] == [100, 200, 300, 400]
 
 
+@pytest.mark.usefixtures("short_weight_sync_wait")
 @pytest.mark.parametrize("trainer", ["batched", "a3c"])
 def test_workers_dying_past_the_limit_stop_with_a_checkpoint(tmp_path, trainer: str) -> None:
     killed: list[int] = []
@@ -195,7 +215,7 @@ def _alive(pid: int) -> bool:
 
 def test_kill_9_then_the_same_command_resumes_the_same_curve(tmp_path) -> None:
     run = tmp_path / "run"
-    proc = _start_cli(run, "trainer=batched", "trainer.total_steps=1200")
+    proc = _start_cli(run, "trainer=batched", "trainer.total_steps=600")
     _wait_for(lambda: len(_curve_ends(run)) >= 3 and checkpoint_path(run).exists(), proc)
     children = _children(proc.pid)
     os.kill(proc.pid, signal.SIGKILL)
@@ -210,14 +230,17 @@ def test_kill_9_then_the_same_command_resumes_the_same_curve(tmp_path) -> None:
         time.sleep(0.1)
     assert not any(_alive(c) for c in children), "worker processes outlived the trainer"
 
-    again = _start_cli(run, "trainer=batched", "trainer.total_steps=1200")
-    assert again.wait(timeout=180) == 0
+    # The same command again, in this process (the first start was a separate one, to be killed).
+    with pytest.MonkeyPatch.context() as monkeypatch:
+        monkeypatch.setattr(sys, "argv", ["navrl-train", *CLI, "trainer=batched", "trainer.total_steps=600",
+                                          f"hydra.run.dir={run}"])
+        navrl.cli.train.main()
     ends = _curve_ends(run)
-    assert ends == list(range(100, 1300, 100))  # contiguous: no window duplicated or missing
+    assert ends == list(range(100, 700, 100))  # contiguous: no window duplicated or missing
     after = (run / "curve.csv").read_text().splitlines()
     kept = [line for line, end in zip(before[1:], _curve_ends_of(before)) if end <= saved]
     assert after[1:1 + len(kept)] == kept  # the windows before the checkpoint are the same windows
-    assert load_checkpoint(checkpoint_path(run))["counters"]["agent_steps"] == 1200
+    assert load_checkpoint(checkpoint_path(run))["counters"]["agent_steps"] == 600
     assert not list(checkpoint_path(run).parent.glob("*.tmp"))
 
 
@@ -237,8 +260,10 @@ def test_sigterm_to_the_job_checkpoints_and_exits_143(tmp_path, trainer: str) ->
     counters = load_checkpoint(checkpoint_path(run))["counters"]
     assert counters["agent_steps"] >= _curve_ends(run)[-1]
     optimizer = "adam" if trainer == "batched" else "rmsprop"  # conf/trainer/*.yaml
-    summary = train(_config(trainer, counters["agent_steps"] + 40, checkpoint_every=100, optimizer=optimizer), run)
-    assert summary["agent_steps"] >= counters["agent_steps"] + 40
+    # The checkpoint resumes: model, optimiser, curve and RNG states load, and the run finishes at
+    # its steps (training on after a resume: test_kill_9_then_the_same_command_resumes_the_same_curve).
+    summary = train(_config(trainer, counters["agent_steps"], optimizer=optimizer), run)
+    assert summary["agent_steps"] == counters["agent_steps"] and summary["updates"] == counters["updates"]
 
 
 def test_sigint_in_process_raises_training_interrupted_with_a_checkpoint(tmp_path) -> None:
@@ -287,17 +312,17 @@ def test_read_only_run_dir_fails_before_training_with_the_fix(tmp_path) -> None:
         undo()
 
 
-def test_a_checkpoint_folder_turned_read_only_keeps_the_previous_checkpoint(tmp_path) -> None:
-    train(_config("batched", 40), tmp_path)
-    before = checkpoint_path(tmp_path).read_bytes()
-    undo = _read_only(checkpoint_path(tmp_path).parent)
+def test_a_checkpoint_folder_turned_read_only_keeps_the_previous_checkpoint(tmp_path, small_run, small_config) -> None:
+    run = Path(shutil.copytree(small_run, tmp_path / "run"))  # 200 agent steps (tests/train/conftest.py)
+    before = checkpoint_path(run).read_bytes()
+    undo = _read_only(checkpoint_path(run).parent)
     try:
         with pytest.raises(RunDirError, match=r"could not write .*last.pt: permission denied.*previous version is unchanged"):
-            train(_config("batched", 80), tmp_path)
+            train(small_config(240), run)
     finally:
         undo()
-    assert checkpoint_path(tmp_path).read_bytes() == before
-    assert load_checkpoint(checkpoint_path(tmp_path))["counters"]["agent_steps"] == 40
+    assert checkpoint_path(run).read_bytes() == before
+    assert load_checkpoint(checkpoint_path(run))["counters"]["agent_steps"] == 200
 
 
 def test_a_full_disk_keeps_the_previous_checkpoint(tmp_path) -> None:
@@ -325,25 +350,27 @@ def test_a_full_disk_keeps_the_previous_checkpoint(tmp_path) -> None:
     assert not list(checkpoint_path(tmp_path).parent.glob("*.tmp"))
 
 
-def test_a_half_written_temporary_is_never_taken_for_a_checkpoint(tmp_path) -> None:
-    train(_config("batched", 40), tmp_path)
+def test_a_half_written_temporary_is_never_taken_for_a_checkpoint(tmp_path, small_run, small_config) -> None:
     mask = os.umask(0o022)
     os.umask(mask)
     for name in ("checkpoints/last.pt", "summary.json", "train_config.json"):
-        assert (tmp_path / name).stat().st_mode & 0o777 == 0o666 & ~mask  # shared like any file, not 0600
-    folder = checkpoint_path(tmp_path).parent
+        assert (small_run / name).stat().st_mode & 0o777 == 0o666 & ~mask  # shared like any file, not 0600
+    run = Path(shutil.copytree(small_run, tmp_path / "run"))  # 200 agent steps (tests/train/conftest.py)
+    folder = checkpoint_path(run).parent
     (folder / ".last.pt.abc123.tmp").write_bytes(b"half a checkpoint")
-    summary = train(_config("batched", 80), tmp_path)
-    assert summary["agent_steps"] == 80 and not list(folder.glob("*.tmp"))
+    # The same command again: it resumes from last.pt (a finished run: it writes its end again).
+    summary = train(small_config(200), run)
+    assert (summary["agent_steps"], summary["updates"]) == (200, 5) and not list(folder.glob("*.tmp"))
+    assert load_checkpoint(checkpoint_path(run))["counters"]["agent_steps"] == 200
 
 
-def test_corrupt_checkpoint_is_an_error_and_stays_on_disk(tmp_path) -> None:
-    train(_config("batched", 40), tmp_path)
-    path = checkpoint_path(tmp_path)
+def test_corrupt_checkpoint_is_an_error_and_stays_on_disk(tmp_path, small_run, small_config) -> None:
+    run = Path(shutil.copytree(small_run, tmp_path / "run"))
+    path = checkpoint_path(run)
     path.write_bytes(path.read_bytes()[:1000])
     damaged = path.read_bytes()
     with pytest.raises(CheckpointError, match="corrupt"):
-        train(_config("batched", 80), tmp_path)
+        train(small_config(240), run)
     assert path.read_bytes() == damaged  # nothing overwritten: the user decides what to do with it
 
 

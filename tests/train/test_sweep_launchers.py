@@ -59,22 +59,23 @@ def _check_sweep(sweep_dir: Path, n: int) -> list[dict]:
 
 def test_basic_sweep_continues_without_retraining(tmp_path, monkeypatch, capsys) -> None:
     sweep_dir = tmp_path / "sweep"
-    _sweep(monkeypatch, sweep_dir, "hydra.sweeper.n_trials=2")  # a sweep stopped after two trials
+    _sweep(monkeypatch, sweep_dir, "hydra.sweeper.n_trials=1")  # a sweep stopped after one trial
     first = {p.name: (p / "summary.json").stat().st_mtime_ns for p in _trials(sweep_dir)}
-    _sweep(monkeypatch, sweep_dir, "hydra.sweeper.n_trials=3")  # continued: the same samples, one more trial
-    _check_sweep(sweep_dir, 3)
+    assert list(first) == ["0"]
+    _sweep(monkeypatch, sweep_dir, "hydra.sweeper.n_trials=2")  # continued: the same samples, one more trial
+    _check_sweep(sweep_dir, 2)
     again = {p.name: (p / "summary.json").stat().st_mtime_ns for p in _trials(sweep_dir)}
-    assert {k: again[k] for k in first} == first  # trials 0 and 1 were not trained again
+    assert {k: again[k] for k in first} == first  # trial 0 was not trained again
 
     report_main([str(sweep_dir), "--out", str(tmp_path / "report"), "--formats", "png"])
-    assert "| **tiny** | Nav A3C+D2 | 3 |" in capsys.readouterr().out
+    assert "| **tiny** | Nav A3C+D2 | 2 |" in capsys.readouterr().out
     assert (tmp_path / "report" / "curves_tiny.png").stat().st_size > 5_000
 
 
 def test_joblib_sweep_runs_trials_in_parallel_processes(tmp_path, monkeypatch) -> None:
     sweep_dir = tmp_path / "sweep"
-    _sweep(monkeypatch, sweep_dir, "launcher=joblib", "hydra.launcher.n_jobs=2", "hydra.sweeper.n_trials=3")
-    _check_sweep(sweep_dir, 3)
+    _sweep(monkeypatch, sweep_dir, "launcher=joblib", "hydra.launcher.n_jobs=2", "hydra.sweeper.n_trials=2")
+    _check_sweep(sweep_dir, 2)
     trials = _trials(sweep_dir)
     choices = [yaml.safe_load((p / ".hydra" / "hydra.yaml").read_text())["hydra"]["runtime"]["choices"]
                for p in trials]

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 import json
+import shutil
+from pathlib import Path
 
 import pytest
 import torch
@@ -28,12 +30,36 @@ def _rows(path) -> list[dict[str, str]]:
     return list(csv.DictReader(path.open()))
 
 
-@pytest.mark.parametrize("trainer, optimizer", [("batched", "rmsprop"), ("a3c", "rmsprop"), ("batched", "adam")])
+def test_a_batched_run_changes_every_parameter_and_writes_its_files(small_run, small_config) -> None:
+    """What test_train_then_resume checks of a first run, on the session's small run (tests/train/conftest.py)."""
+    torch.manual_seed(0)
+    initial = build_agent(small_config(1))[0].state_dict()  # the trainer's, from the same seed
+    summary = json.loads((small_run / "summary.json").read_text())
+    assert {"auc", "final_score", "agent_steps", "wall_s"} <= set(summary)
+    assert (summary["agent_steps"], summary["updates"]) == (200, 5) and summary["episodes"] > 0
+    saved = load_checkpoint(checkpoint_path(small_run))
+    assert saved["counters"]["agent_steps"] == 200
+    changed = [k for k, v in saved["model"].items() if not torch.equal(v, initial[k])]
+    assert len(changed) == len(initial), f"unchanged: {sorted(set(initial) - set(changed))}"
+    rows = _rows(small_run / "curve.csv")
+    assert [int(r["agent_steps"]) for r in rows] == [100, 200]
+    assert sum(int(r["episodes"]) for r in rows) == summary["episodes"]
+    assert (small_run / "logs" / "train" / "scalars" / "loss_objective.csv").exists()
+
+
+# The batched variants are by default elsewhere: a first run's parameters and files in
+# test_a_batched_run_changes_every_parameter_and_writes_its_files; a resume that trains on, one curve
+# continued, in test_a_resume_with_a_larger_budget_restarts_the_linear_schedule_on_it (RMSProp) and
+# tests/train/test_cli.py::test_navrl_train_runs_and_resumes (Adam); Adam's states saved and loaded
+# in test_separate_auxiliary_updates_keep_two_optimisers_and_resume.
+@pytest.mark.parametrize("trainer, optimizer", [pytest.param("batched", "rmsprop", marks=pytest.mark.slow),
+                                                ("a3c", "rmsprop"),
+                                                pytest.param("batched", "adam", marks=pytest.mark.slow)])
 def test_train_then_resume(tmp_path, trainer: str, optimizer: str) -> None:
     torch.manual_seed(0)
     initial = build_agent(_config(trainer, 1))[0].state_dict()
-    summary = train(_config(trainer, 240, optimizer=optimizer), tmp_path)
-    assert summary["agent_steps"] >= 240 and summary["updates"] > 0 and summary["episodes"] > 0
+    summary = train(_config(trainer, 200, optimizer=optimizer), tmp_path)
+    assert summary["agent_steps"] >= 200 and summary["updates"] > 0 and summary["episodes"] > 0
     saved = load_checkpoint(checkpoint_path(tmp_path))
     assert saved["counters"]["agent_steps"] == summary["agent_steps"]
     changed = [k for k, v in saved["model"].items() if not torch.equal(v, initial[k])]
@@ -46,8 +72,8 @@ def test_train_then_resume(tmp_path, trainer: str, optimizer: str) -> None:
     assert (tmp_path / "logs" / "train" / "scalars" / "loss_objective.csv").exists()
 
     first = summary["agent_steps"]
-    resumed = train(_config(trainer, 480, optimizer=optimizer), tmp_path)
-    assert resumed["agent_steps"] >= 480 and resumed["updates"] > summary["updates"]
+    resumed = train(_config(trainer, 400, optimizer=optimizer), tmp_path)
+    assert resumed["agent_steps"] >= 400 and resumed["updates"] > summary["updates"]
     again = load_checkpoint(checkpoint_path(tmp_path))
     assert again["counters"]["agent_steps"] == resumed["agent_steps"] > first
     rows = _rows(tmp_path / "curve.csv")
@@ -120,17 +146,22 @@ def test_tensorboard_logger_writes_events(tmp_path) -> None:
     assert list((tmp_path / "logs").rglob("events.out.tfevents.*"))
 
 
-def test_a_resume_with_a_larger_budget_restarts_the_linear_schedule_on_it(tmp_path) -> None:
-    # 2 workers x 2 envs x chunks of 20: 80 agent steps per update. The lr of an update
-    # that starts at agent step s is lr * (1 - s / total_steps), with the total of the
-    # call running it: after the resume, the new one (docs/training.md, "Resume").
-    train(_config("batched", 160, anneal_lr=True, log_every=1), tmp_path)
-    train(_config("batched", 320, anneal_lr=True, log_every=1), tmp_path)
-    rows = [r for r in csv.reader((tmp_path / "logs" / "train" / "scalars" / "lr.csv").open()) if r]
+def test_a_resume_with_a_larger_budget_restarts_the_linear_schedule_on_it(tmp_path, small_run, small_config) -> None:
+    # The session's small run (tests/train/conftest.py): 200 agent steps of 40 per update, lr 1e-3
+    # annealed, a log line every update; resumed with a budget of 400. The lr of an update that
+    # starts at agent step s is lr * (1 - s / total_steps), with the total of the call running it:
+    # after the resume, the new one (docs/training.md, "Resume").
+    run = Path(shutil.copytree(small_run, tmp_path / "run"))
+    resumed = train(small_config(400, logger="csv"), run)
+    assert (resumed["agent_steps"], resumed["updates"]) == (400, 10)
+    assert load_checkpoint(checkpoint_path(run))["counters"]["agent_steps"] == 400
+    assert [int(r["agent_steps"]) for r in _rows(run / "curve.csv")] == [100, 200, 300, 400]  # one curve, continued
+    rows = [r for r in csv.reader((run / "logs" / "train" / "scalars" / "lr.csv").open()) if r]
     logged = {int(float(step)): float(lr) for step, lr in rows}
-    assert sorted(logged) == [80, 160, 240, 320]
-    expected = {80: 1e-3, 160: 1e-3 * (1 - 80 / 160), 240: 1e-3 * (1 - 160 / 320), 320: 1e-3 * (1 - 240 / 320)}
-    assert logged == pytest.approx(expected)
+    assert sorted(logged) == list(range(40, 440, 40))  # logged after each update, at its end
+    before = {40: 1e-3, 80: 8e-4, 120: 6e-4, 160: 4e-4, 200: 2e-4}  # s = 0, 40, ..., 160 of 200
+    after = {240: 5e-4, 280: 4e-4, 320: 3e-4, 360: 2e-4, 400: 1e-4}  # s = 200, 240, ..., 360 of 400
+    assert logged == pytest.approx({**before, **after})
 
 
 def test_separate_auxiliary_updates_keep_two_optimisers_and_resume(tmp_path) -> None:
@@ -147,8 +178,14 @@ def test_separate_auxiliary_updates_keep_two_optimisers_and_resume(tmp_path) -> 
     assert not any(names[i].startswith(("policy_head", "value_head")) for i in aux_state)
     assert any(names[i].startswith("heads.depth_d2") for i in aux_state)
     assert any(names[i].startswith("encoder") for i in aux_state) and any(names[i].startswith("encoder") for i in rl_state)
-    resumed = train(_config("batched", 240, optimizer="adam", aux_update="separate"), tmp_path)
-    assert resumed["updates"] == 3
+    # The same command again: both states load into the two optimisers and are saved back unchanged.
+    resumed = train(_config("batched", 160, optimizer="adam", aux_update="separate"), tmp_path)
+    assert resumed["updates"] == 2
+    again = load_checkpoint(checkpoint_path(tmp_path))["optimizer"]
+    for part in ("rl", "aux"):
+        states = saved["optimizer"][part]["state"]
+        assert again[part]["state"].keys() == states.keys()
+        assert all(torch.equal(again[part]["state"][i][k], v) for i, s in states.items() for k, v in s.items())
     with pytest.raises(Exception, match="aux_update"):
         train(_config("batched", 320, optimizer="adam"), tmp_path)  # another update rule: not the same run
 
@@ -168,8 +205,7 @@ def test_async_collection_updates_on_every_workers_rows(tmp_path, monkeypatch) -
     # 2 workers x 2 envs: each update has 4 rows of 20 steps, from two deliveries.
     assert shapes and set(shapes) == {(4, 20)}
     assert summary["agent_steps"] == 80 * len(shapes) >= 240 and summary["updates"] == len(shapes)
-    resumed = train(_config("batched", 400, optimizer="adam", collector="async"), tmp_path)
-    assert resumed["agent_steps"] >= 400 and resumed["updates"] > summary["updates"]
+    # An async run's resume: tests/train/test_cli.py::test_navrl_train_runs_and_resumes (trainer=batched is async).
 
 
 def test_batches_merge_deliveries_in_order() -> None:

@@ -15,8 +15,8 @@ class MazeEntry:
 
     ``random_score`` and ``scripted_score`` are the mean return per episode of a
     uniform-random policy and of the scripted controller at the default options,
-    as ``benchmarks/learning.py`` measures them (docs/training.md, "Reference
-    scores"); runs print their final score beside them.
+    as ``benchmarks/learning.py`` measures them (docs/envs.md#reference-scores);
+    runs print their final score beside them.
     """
 
     layout_file: str

@@ -8,6 +8,8 @@ Writes into ``out``:
   evaluation of each group's highest-AUC run;
 - ``table2.md|csv``: mean top-k AUC, maze x agent;
 - ``runs.csv``: every run with its hyperparameters, status, AUC, take-off step and rank;
+- ``paper.md``: Tables 1 and 2 again, the paper's value beside each of ours
+  (:mod:`navrl.report.beside`) for the mazes and agents the paper ran;
 - ``report.md``: the two tables and the figures, ready to paste into a README.
 """
 
@@ -18,6 +20,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from navrl.report.beside import table1_beside_markdown, table2_beside_markdown
 from navrl.report.figures import FORMATS, maze_slug, save_figures
 from navrl.report.groups import TOP_K, Group, group_runs
 from navrl.report.runs import load_runs
@@ -94,7 +97,13 @@ def make_report(roots: Iterable[str | Path], out: str | Path, *, k: int = TOP_K,
         write_csv(out / "table2.csv", rows2, ["maze", *agents]),
     ]
     md1, md2 = table1_markdown(rows1, k=k), table2_markdown(agents, rows2)
-    for name, text in (("table1.md", md1), ("table2.md", md2)):
+    paper = "\n".join([
+        "# Beside the paper\n",
+        f"Ours (mean of the top {k} runs by AUC; the test columns: the highest-AUC run's eval.json) and, in "
+        "parentheses, the paper's (Mirowski et al., 2017: the top 5 of 64 samples, up to 25M agent steps).\n",
+        "## Table 1\n", table1_beside_markdown(rows1),
+        "## Table 2: AUC\n", table2_beside_markdown(agents, rows2)])
+    for name, text in (("table1.md", md1), ("table2.md", md2), ("paper.md", paper)):
         (out / name).write_text(text)
         report.files.append(out / name)
     report.files += save_figures(groups, out, k=k, formats=formats)

@@ -162,22 +162,25 @@ def markdown_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _fmt(x: float | None, digits: int = 1, unit: str = "") -> str:
+def fmt(x: float | None, digits: int = 1, unit: str = "") -> str:
+    """A number as the paper prints it, or an em dash."""
     return MISSING if x is None else f"{x:.{digits}f}{unit}"
 
 
-def _goals(row: Mapping[str, Any]) -> str:
+def goals_cell(row: Mapping[str, Any]) -> str:
+    """Table 1's Goals of a row: ``goals/episodes``."""
     goals, episodes = row["eval_goals"], row["eval_episodes"]
     if goals is None:
         return MISSING
     return f"{goals:.0f}/{episodes:.0f}" if episodes is not None else f"{goals:.0f}"
 
 
-def _latency(row: Mapping[str, Any]) -> str:
+def latency_cell(row: Mapping[str, Any]) -> str:
+    """Table 1's Latency 1:>1 of a row: ``first:later`` seconds."""
     first, later = row["eval_latency_first_s"], row["eval_latency_later_s"]
     if first is None and later is None:
         return MISSING
-    return f"{_fmt(first, 1, 's')}:{_fmt(later, 1, 's')}"
+    return f"{fmt(first, 1, 's')}:{fmt(later, 1, 's')}"
 
 
 def table1_markdown(rows: Sequence[Mapping[str, Any]], *, k: int = TOP_K) -> str:
@@ -189,9 +192,9 @@ def table1_markdown(rows: Sequence[Mapping[str, Any]], *, k: int = TOP_K) -> str
         acc = r["eval_position_accuracy"]
         body.append([
             f"**{r['maze']}**" if r["maze"] != last_maze else "", r["agent_name"], str(r["runs"]),
-            _fmt(r["auc"]), _fmt(r["score"]), _fmt(r["pct_human"], 0),
-            _goals(r), _fmt(None if acc is None else 100.0 * acc), _latency(r),
-            _fmt(r["eval_score"]), _fmt(r["eval_score_pct_scripted"], 0),
+            fmt(r["auc"]), fmt(r["score"]), fmt(r["pct_human"], 0),
+            goals_cell(r), fmt(None if acc is None else 100.0 * acc), latency_cell(r),
+            fmt(r["eval_score"]), fmt(r["eval_score_pct_scripted"], 0),
         ])
         last_maze = r["maze"]
     return markdown_table(header, body)
@@ -199,11 +202,13 @@ def table1_markdown(rows: Sequence[Mapping[str, Any]], *, k: int = TOP_K) -> str
 
 def table2_markdown(agents: Sequence[str], rows: Sequence[Mapping[str, Any]]) -> str:
     """Table 2: mean top-k AUC per maze (rows) and agent (columns), the best of each row in bold."""
-    body = []
-    for r in rows:
-        values = [r[a] for a in agents]
-        best = max((v for v in values if v is not None), default=None)
-        body.append([f"**{r['maze']}**"] + [
-            MISSING if v is None else (f"**{v:.1f}**" if v == best and len(agents) > 1 else f"{v:.1f}")
-            for v in values])
+    body = [[f"**{r['maze']}**", *auc_cells(agents, r)] for r in rows]
     return markdown_table(["Maze", *[paper_name(a) for a in agents]], body)
+
+
+def auc_cells(agents: Sequence[str], row: Mapping[str, Any]) -> list[str]:
+    """A Table 2 row's AUC per agent, the row's best in bold (when there are several agents)."""
+    values = [row[a] for a in agents]
+    best = max((v for v in values if v is not None), default=None)
+    return [MISSING if v is None else (f"**{v:.1f}**" if v == best and len(agents) > 1 else f"{v:.1f}")
+            for v in values]

@@ -2,8 +2,9 @@
 
 On a maze a run learns, the curve stays near the uniform-random score for a
 while and then climbs; over a fixed budget the AUC weighs where that climb starts
-as heavily as the level it reaches (docs/training.md, "Learning on
-``hidden_goal``"). The take-off step separates the two: the end of the first
+as heavily as the level it reaches
+(docs/experiments.md#2026-12-16-to-12-18-hidden_goal--target-1-where-it-stands).
+The take-off step separates the two: the end of the first
 window at which the mean of the curve over the trailing ``span`` agent steps is
 at least ``factor`` times the maze's random score (``navrl.envs.registry``). It is
 ``None`` for a curve that never gets there and for a maze without a random score.

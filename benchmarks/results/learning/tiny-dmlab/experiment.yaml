@@ -1,3 +1,5 @@
+date: 2026-12-21
+world: dmlab
 question: Does learning on tiny come sooner on DeepMind Lab's scale (thin walls, 3.2 cells/s) than on the earlier thick-walled world (tiny-final)?
 changes: none from the defaults (trainer=batched); the world is DeepMind Lab's scale (2026-12-21)
 command: python benchmarks/learning.py --maze tiny --agents nav_a3c_d2,nav_a3c,ff_a3c --seeds 0,1 --steps 150000 --out benchmarks/results/learning/tiny-dmlab

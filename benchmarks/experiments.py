@@ -1,0 +1,117 @@
+"""The lab record's index: one row per results directory, built from its ``experiment.yaml``.
+
+``python benchmarks/experiments.py [--check]`` reads ``experiment.yaml`` in every
+directory of ``benchmarks/results/learning/`` and rewrites the index of
+``docs/experiments.md`` (the part between its two ``index`` markers; the rest of the
+file is kept as written). ``--check`` writes nothing and exits 1 if a directory lacks
+its file, a file lacks a key, or the committed index is not what this command builds.
+
+An ``experiment.yaml`` holds:
+
+- ``date``: when the runs were made (YYYY-MM-DD);
+- ``world``: ``dmlab`` (DeepMind Lab's scale: 1-unit cells, thin walls, 3.2 cells/s) or
+  ``earlier`` (the thick-walled world before 2026-12-21, whose scores are on another scale);
+- ``question``: what the directory was made to find out;
+- ``changes``: what differs from the defaults of its day;
+- ``command``: the command that rebuilds it (``compare``, optional: the one that compares it);
+- ``seeds`` (a list) and ``budget`` (agent steps per run, a sentence);
+- ``verdict``: the answer in a sentence or two (``superseded`` by a fixed bug says so here).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results" / "learning"
+DOC = ROOT / "docs" / "experiments.md"
+KEYS = ("date", "world", "question", "changes", "command", "seeds", "budget", "verdict")
+OPTIONAL = ("compare",)
+WORLDS = {"dmlab": "DeepMind Lab's scale", "earlier": "earlier (thick walls)"}
+START, END = "<!-- index: built by `python benchmarks/experiments.py`; do not edit by hand -->", "<!-- index end -->"
+
+
+def load(directory: Path) -> dict:
+    """One directory's ``experiment.yaml``, checked: every key present, no unknown key, values of the right kind."""
+    path = directory / "experiment.yaml"
+    if not path.is_file():
+        raise ValueError(f"{directory.name}: no experiment.yaml (write one with the keys {', '.join(KEYS)})")
+    try:
+        meta = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as error:
+        raise ValueError(f"{path}: not valid YAML ({error}); quote a value that holds ': '") from error
+    if not isinstance(meta, dict):
+        raise ValueError(f"{path}: expected a mapping of {', '.join(KEYS)}, got {type(meta).__name__}")
+    missing = [k for k in KEYS if meta.get(k) in (None, "")]
+    unknown = sorted(set(meta) - set(KEYS) - set(OPTIONAL))
+    if missing or unknown:
+        raise ValueError(f"{path}: missing {missing or 'nothing'}, unknown {unknown or 'nothing'} "
+                         f"(the keys are {', '.join(KEYS)}, optionally {', '.join(OPTIONAL)})")
+    if meta["world"] not in WORLDS:
+        raise ValueError(f"{path}: world is {meta['world']!r}; use one of {sorted(WORLDS)}")
+    if not (isinstance(meta["seeds"], list) and all(isinstance(s, int) for s in meta["seeds"])):
+        raise ValueError(f"{path}: seeds is {meta['seeds']!r}; write a list of integers such as [0, 1]")
+    meta["date"] = str(meta["date"])  # YAML reads an unquoted date as a date
+    return meta
+
+
+def directories(results: Path = RESULTS) -> list[Path]:
+    return sorted(p for p in results.iterdir() if p.is_dir())
+
+
+def _cell(text: object) -> str:
+    return " ".join(str(text).split()).replace("|", "\\|")
+
+
+def index(results: Path = RESULTS) -> str:
+    """The index as markdown: newest first, then by name."""
+    rows = [(d, load(d)) for d in directories(results)]
+    rows.sort(key=lambda row: (-int(row[1]["date"].replace("-", "")), row[0].name))
+    lines = [START, "",
+             "| directory | date | world | question | changes | command | seeds | budget | verdict |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for directory, meta in rows:
+        link = f"[`{directory.name}`]({Path(os.path.relpath(directory, DOC.parent)).as_posix()}/)"
+        command = f"`{_cell(meta['command'])}`" + (f"; compare: `{_cell(meta['compare'])}`" if "compare" in meta else "")
+        seeds = ", ".join(str(s) for s in meta["seeds"])
+        lines.append(f"| {link} | {meta['date']} | {WORLDS[meta['world']]} | {_cell(meta['question'])} "
+                     f"| {_cell(meta['changes'])} | {command} | {seeds} | {_cell(meta['budget'])} "
+                     f"| {_cell(meta['verdict'])} |")
+    return "\n".join([*lines, "", END])
+
+
+def rebuild(text: str, built: str) -> str:
+    """``text`` with the part between the markers replaced by ``built``."""
+    if START not in text or END not in text:
+        raise ValueError(f"{DOC} lacks the index markers; put these two lines where the index goes:\n{START}\n{END}")
+    head, rest = text.split(START, 1)
+    return head + built + rest.split(END, 1)[1]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if the index is stale")
+    args = parser.parse_args(argv)
+    try:
+        text = DOC.read_text()
+        new = rebuild(text, index())
+    except ValueError as error:
+        print(error, file=sys.stderr)
+        return 1
+    if args.check:
+        if new != text:
+            print(f"{DOC} is stale: run `python benchmarks/experiments.py`", file=sys.stderr)
+            return 1
+        return 0
+    DOC.write_text(new)
+    print(f"wrote {DOC} ({len(directories())} directories)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,19 @@
+date: 2026-12-16
+world: earlier
+question: >-
+  In a 200k screen, do chunks of 20 with twice the learning rate (6e-4) make Nav A3C+D2 learn hidden_goal
+  sooner than the defaults (chunks of 10, 3e-4)?
+changes: >-
+  trainer.chunk_len=20 trainer.lr=6e-4 (320 agent steps per update; the defaults: 10 and 3e-4), 200k agent
+  steps (trainer.total_steps=200000), Nav A3C+D2 only; otherwise the batched defaults of 2026-12-16 (2 x 8
+  envs, Adam annealed, entropy 1e-2, the sync collector, beta_d2=1; the command pins the last two, today's
+  defaults being async and 0.1).
+command: >-
+  python benchmarks/learning.py --maze hidden_goal --agents nav_a3c_d2 --seeds 0 --steps 200000
+  --out benchmarks/results/learning/hidden_goal-s-chunk20-lr6e-4 trainer=batched trainer.collector=sync
+  loss.beta_d2=1 trainer.chunk_len=20 trainer.lr=6e-4
+seeds: [0]
+budget: 200000 agent steps
+verdict: >-
+  No: AUC 5.32, final 7.8, against 6.4 over the defaults' first 200k (hidden_goal-300k), no take-off
+  (5 x random, 14.4).

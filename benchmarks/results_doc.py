@@ -1,0 +1,214 @@
+"""What navrl reproduces, built from the results: ``docs/results.md`` and the README's results table.
+
+``python benchmarks/results_doc.py [--check]`` reads the results directories that
+``benchmarks/results/tables.yaml`` names per maze (each a ``benchmarks/learning.py``
+output: ``learning.json``, its run directories, their ``eval.json``), and writes
+
+- ``docs/results.md``: the protocol of each maze, the paper's Table 1 and Table 2 with
+  the paper's value beside each of ours, one learning-curve figure per maze
+  (``docs/images/results/curves_<maze>.png``) and the commands that rebuild them;
+- the README's results table, between its two ``results`` markers.
+
+``--check`` writes nothing and exits 1 when either file is not what this command builds
+(the figures are not compared). No number in either file is typed by hand.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import yaml
+
+from navrl.report.beside import cell, maze_name, table1_beside_markdown, table2_beside_markdown
+from navrl.report.figures import maze_slug, save_figures
+from navrl.report.groups import group_runs
+from navrl.report.names import paper_name
+from navrl.report.paper import BUDGET_STEPS, TABLE1, paper_auc
+from navrl.report.runs import load_runs
+from navrl.report.tables import markdown_table, table1_rows, table2_rows
+
+ROOT = Path(__file__).resolve().parents[1]
+MANIFEST = ROOT / "benchmarks" / "results" / "tables.yaml"
+RESULTS = ROOT / "benchmarks" / "results" / "learning"
+DOC = ROOT / "docs" / "results.md"
+FIGURES = ROOT / "docs" / "images" / "results"
+README = ROOT / "README.md"
+START = "<!-- results: built by `python benchmarks/results_doc.py`; do not edit by hand -->"
+END = "<!-- results end -->"
+#: Overrides that every run of a directory states anyway (maze, budget) or that only name the run.
+_IMPLIED = ("maze=", "trainer.total_steps=", "seed=", "agent=", "progress=")
+
+
+def manifest(path: Path = MANIFEST) -> dict[str, list[Path]]:
+    """maze -> its results directories, checked: each exists and holds a ``learning.json`` of that maze."""
+    data = yaml.safe_load(path.read_text())
+    if not isinstance(data, dict) or not all(isinstance(v, list) for v in data.values()):
+        raise ValueError(f"{path}: expected 'maze: [results directory, ...]' lines, got {data!r}")
+    out = {}
+    for maze, names in data.items():
+        dirs = [RESULTS / n for n in names]
+        for d in dirs:
+            if not (d / "learning.json").is_file():
+                raise ValueError(f"{path}: {maze} names {d.name}, which has no learning.json "
+                                 f"(run benchmarks/learning.py --out {d.relative_to(ROOT)} first)")
+            found = json.loads((d / "learning.json").read_text())["maze"]
+            if found != maze:
+                raise ValueError(f"{path}: {d.name} holds runs of {found}, listed under {maze}")
+        out[maze] = dirs
+    return out
+
+
+def _learning(dirs: list[Path]) -> list[dict]:
+    return [json.loads((d / "learning.json").read_text()) for d in dirs]
+
+
+def _configuration(runs: list[dict]) -> str:
+    overrides = list(dict.fromkeys(o for r in runs for o in r["overrides"] if not o.startswith(_IMPLIED)))
+    clip = [o for o in overrides if o.startswith("agent.options.reward_clip")]
+    shared = [o for o in overrides if o not in clip]
+    text = " ".join(f"`{o}`" for o in shared) or "the defaults"
+    return text + (" (the * agents: `agent.options.reward_clip=true`)" if clip else "")
+
+
+def _protocol(mazes: dict[str, list[Path]]) -> str:
+    rows = []
+    for maze, dirs in mazes.items():
+        data = _learning(dirs)
+        runs = [r for d in data for r in d["runs"]]
+        seeds = {}
+        for r in runs:
+            seeds.setdefault(r["agent"], set()).add(r["seed"])
+        who = ", ".join(f"{paper_name(a)} x {len(s)}" for a, s in sorted(seeds.items()))
+        steps = sorted({d["steps"] for d in data})
+        links = ", ".join(f"[`{d.name}`](../{d.relative_to(ROOT).as_posix()}/)" for d in dirs)
+        name = maze_name(maze) + (f" (`{maze}`)" if maze_name(maze) != maze else "")
+        rows.append([name, who, " / ".join(f"{s:,}" for s in steps),
+                     _configuration(runs), f"{data[0]['random_return']:.2f}", f"{data[0]['scripted_return']:.1f}",
+                     links])
+    return markdown_table(["Maze", "Runs (agent x seeds)", "Agent steps a run", "Configuration", "Random",
+                           "Scripted", "Results"], rows)
+
+
+def _groups(mazes: dict[str, list[Path]]):
+    runs = load_runs([d for dirs in mazes.values() for d in dirs], finished_only=True)  # a run going on is not a result yet
+    order = {m: i for i, m in enumerate(mazes)}
+    groups = sorted(group_runs(runs), key=lambda g: (order.get(g.maze, len(order)), g.agent))
+    return groups, max((g.runs for g in groups), default=1)
+
+
+def _readme_table(mazes: dict[str, list[Path]], groups, k: int) -> str:
+    rows = []
+    for maze, dirs in mazes.items():
+        data = _learning(dirs)
+        scripted = data[0]["scripted_return"]
+        mine = sorted((g for g in groups if g.maze == maze), key=lambda g: -g.mean_auc(k))
+        aucs = " > ".join(cell(f"{paper_name(g.agent)} {g.mean_auc(k):.1f}",
+                               None if paper_auc(maze, g.agent) is None else f"{paper_auc(maze, g.agent):.1f}")
+                          for g in mine)
+        best = mine[0]
+        paper = TABLE1.get((maze, best.agent))
+        final = best.mean_score(k)
+        rows.append([maze_name(maze), aucs,
+                     cell(f"{final:.1f}", None if paper is None else f"{paper.score:.0f}"),
+                     f"{100 * final / scripted:.0f} %",
+                     f"{len(best.ranked)} seed{'s' if len(best.ranked) > 1 else ''} x "
+                     f"{max(d['steps'] for d in data) / 1e6:g}M agent steps"])
+    return markdown_table(["Maze", "Mean AUC per agent (paper's)", "First agent's final score (paper's)",
+                           "% of scripted", "Budget"], rows)
+
+
+def build(mazes: dict[str, list[Path]], *, figures: Path | None = None) -> tuple[str, str]:
+    """``(docs/results.md, the README's table)``; writes the figures into ``figures`` when given."""
+    groups, k = _groups(mazes)
+    rows1 = table1_rows(groups, k=k)
+    agents, rows2 = table2_rows(groups, k=k)
+    order = {m: i for i, m in enumerate(mazes)}
+    rows2.sort(key=lambda r: order[r["maze"]])
+    if figures is not None:
+        figures.mkdir(parents=True, exist_ok=True)
+        for path in save_figures(groups, figures, k=k, formats=("png",)):
+            if path.name.startswith("auc_sorted_"):  # docs/results.md shows the curves only
+                path.unlink()
+    commands = []
+    for dirs in mazes.values():
+        for d in dirs:
+            meta = yaml.safe_load((d / "experiment.yaml").read_text())
+            commands.append(f"- [`{d.name}`](../{d.relative_to(ROOT).as_posix()}/): `{meta['command']}`")
+    figure_lines = [f"![{maze_name(m)}: learning curves, the mean of every run (thick) and each run (thin)]"
+                    f"(images/results/curves_{maze_slug(m)}.png)\n" for m in mazes]
+    doc = "\n".join([
+        "# Results: the paper's tables on navrl",
+        "",
+        "Built by `python benchmarks/results_doc.py` from the results directories that "
+        "`benchmarks/results/tables.yaml` names; do not edit by hand. Every run is on DeepMind Lab's "
+        "scale (1-unit cells, thin walls, 3.2 cells/s; docs/envs.md). In each cell, ours and, in "
+        "parentheses, the paper's (Mirowski et al., 2017, Tables 1 and 2). Ours: the mean of every run of "
+        "one configuration (seeds), at most 3M agent steps each, on 2 CPU cores; the paper's: the mean of "
+        f"the top 5 of 64 hyperparameter samples, up to {BUDGET_STEPS / 1e6:.0f}M agent steps. AUC and "
+        "Score are over each run's whole learning curve (docs/training.md, \"Learning curve and AUC\"), so "
+        "they compare with the paper's only in kind. The test columns are the highest-AUC run's "
+        "`navrl-eval episodes=100`; a dash is a value not measured yet.",
+        "",
+        "## Protocol",
+        "",
+        _protocol(mazes),
+        "Random and Scripted: mean return per episode of uniform-random actions and of the shortest-path "
+        "controller, measured in each results directory.",
+        "",
+        "## Table 1",
+        "",
+        table1_beside_markdown(rows1),
+        "## Table 2: AUC",
+        "",
+        table2_beside_markdown(agents, rows2),
+        "## Learning curves",
+        "",
+        *figure_lines,
+        "## Rebuild",
+        "",
+        "Each results directory, then these tables and figures (`python benchmarks/results_doc.py`):",
+        "",
+        *commands,
+        "",
+    ])
+    return doc, _readme_table(mazes, groups, k)
+
+
+def splice(text: str, table: str) -> str:
+    """The README with the part between its markers replaced by ``table``."""
+    if START not in text or END not in text:
+        raise ValueError(f"{README} lacks the results markers; put these two lines where the table goes:\n"
+                         f"{START}\n{END}")
+    head, rest = text.split(START, 1)
+    return f"{head}{START}\n{table}{END}{rest.split(END, 1)[1]}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if a file is stale")
+    args = parser.parse_args(argv)
+    try:
+        mazes = manifest()
+        doc, table = build(mazes, figures=None if args.check else FIGURES)
+        readme_old = README.read_text()
+        readme = splice(readme_old, table)
+    except ValueError as error:
+        print(error, file=sys.stderr)
+        return 1
+    if args.check:
+        stale = [str(p) for p, new in ((DOC, doc), (README, readme)) if not p.is_file() or p.read_text() != new]
+        if stale:
+            print(f"stale: {', '.join(stale)}; run `python benchmarks/results_doc.py`", file=sys.stderr)
+            return 1
+        return 0
+    DOC.write_text(doc)
+    README.write_text(readme)
+    print(f"wrote {DOC}, the table of {README} and the figures in {FIGURES}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,87 @@
+"""The docs that commands build: the lab record's index and the paper's tables are what the commands make."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+
+from navrl.report.beside import cell, table2_beside_markdown
+from navrl.report.paper import TABLE1, TABLE2, paper_auc
+
+
+def test_every_results_directory_has_an_experiment_yaml_with_every_key(experiments_script: ModuleType) -> None:
+    errors = []
+    for directory in experiments_script.directories():
+        try:
+            experiments_script.load(directory)
+        except ValueError as error:
+            errors.append(str(error))
+    assert not errors, "\n".join(errors)
+
+
+def test_the_experiments_index_is_what_its_command_builds(experiments_script: ModuleType) -> None:
+    text = experiments_script.DOC.read_text()
+    assert experiments_script.rebuild(text, experiments_script.index()) == text, (
+        "docs/experiments.md is stale: run `python benchmarks/experiments.py`")
+
+
+def test_docs_results_and_the_readme_table_are_what_their_command_builds(results_doc_script: ModuleType) -> None:
+    doc, table = results_doc_script.build(results_doc_script.manifest())
+    assert results_doc_script.DOC.read_text() == doc, "docs/results.md is stale: run python benchmarks/results_doc.py"
+    readme = results_doc_script.README.read_text()
+    assert results_doc_script.splice(readme, table) == readme, "the README's results table is stale"
+
+
+def _write(directory: Path, text: str) -> Path:
+    directory.mkdir(parents=True)
+    (directory / "experiment.yaml").write_text(text)
+    return directory
+
+
+GOOD = ("date: 2026-12-21\nworld: dmlab\nquestion: q?\nchanges: none\ncommand: python x.py\n"
+        "seeds: [0, 1]\nbudget: 150000 agent steps\nverdict: it learns\n")
+
+
+def test_a_good_experiment_yaml_loads_with_its_values(experiments_script: ModuleType, tmp_path: Path) -> None:
+    meta = experiments_script.load(_write(tmp_path / "a", GOOD))
+    assert (meta["date"], meta["world"], meta["seeds"]) == ("2026-12-21", "dmlab", [0, 1])
+    built = experiments_script.index(tmp_path)
+    assert "| [`a`]" in built and "| 2026-12-21 | DeepMind Lab's scale | q? | none | `python x.py` | 0, 1 |" in built
+
+
+@pytest.mark.parametrize("text, names", [
+    (GOOD.replace("verdict: it learns\n", ""), "missing ['verdict']"),
+    (GOOD + "colour: red\n", "unknown ['colour']"),
+    (GOOD.replace("world: dmlab", "world: mars"), "world is 'mars'"),
+    (GOOD.replace("seeds: [0, 1]", "seeds: 0-1"), "seeds is '0-1'"),
+    (GOOD.replace("question: q?", "question: why: this"), "not valid YAML"),
+    ("- a\n- b\n", "expected a mapping"),
+])
+def test_a_bad_experiment_yaml_is_rejected_naming_the_problem(experiments_script: ModuleType, tmp_path: Path,
+                                                             text: str, names: str) -> None:
+    with pytest.raises(ValueError, match=names.replace("[", r"\[").replace("]", r"\]").replace("?", r"\?")):
+        experiments_script.load(_write(tmp_path / "a", text))
+
+
+def test_a_directory_without_experiment_yaml_is_named(experiments_script: ModuleType, tmp_path: Path) -> None:
+    (tmp_path / "bare").mkdir()
+    with pytest.raises(ValueError, match="bare: no experiment.yaml"):
+        experiments_script.index(tmp_path)
+
+
+def test_the_papers_two_tables_agree_where_they_overlap() -> None:
+    # Nav A3C+D2 is in both tables: the same AUC for each of the five mazes.
+    for maze, row in TABLE2.items():
+        assert TABLE1[(maze, "nav_a3c_d2")].auc == row["nav_a3c_d2"]
+    assert paper_auc("static_small", "nav_a3c*") == 60.1  # Table 2 only
+    assert paper_auc("static_small", "ff_a3c*") == 41.3  # Table 1
+    assert paper_auc("tiny", "nav_a3c_d2") is None
+
+
+def test_table2_puts_the_papers_value_beside_ours_and_bolds_our_best() -> None:
+    rows = [{"maze": "static_small", "nav_a3c*": 20.0, "nav_a3c_d2": 50.0, "ff_a3c": None}]
+    text = table2_beside_markdown(["ff_a3c", "nav_a3c*", "nav_a3c_d2"], rows)
+    assert text.splitlines()[2] == "| **Static 1** | — | 20.0 (60.1) | **50.0** (104.3) |"
+    assert cell("1.0", None) == "1.0"
