@@ -68,29 +68,32 @@ def _cell(text: object) -> str:
     return " ".join(str(text).split()).replace("|", "\\|")
 
 
+def link(directory: Path, doc: Path = DOC) -> str:
+    """A markdown link to a results directory from the folder of ``doc``."""
+    return f"[`{directory.name}`]({Path(os.path.relpath(directory, doc.parent)).as_posix()}/)"
+
+
 def index(results: Path = RESULTS) -> str:
     """The index as markdown: newest first, then by name."""
     rows = [(d, load(d)) for d in directories(results)]
     rows.sort(key=lambda row: (-int(row[1]["date"].replace("-", "")), row[0].name))
-    lines = [START, "",
-             "| directory | date | world | question | changes | command | seeds | budget | verdict |",
+    lines = ["", "", "| directory | date | world | question | changes | command | seeds | budget | verdict |",
              "|---|---|---|---|---|---|---|---|---|"]
     for directory, meta in rows:
-        link = f"[`{directory.name}`]({Path(os.path.relpath(directory, DOC.parent)).as_posix()}/)"
         command = f"`{_cell(meta['command'])}`" + (f"; compare: `{_cell(meta['compare'])}`" if "compare" in meta else "")
         seeds = ", ".join(str(s) for s in meta["seeds"])
-        lines.append(f"| {link} | {meta['date']} | {WORLDS[meta['world']]} | {_cell(meta['question'])} "
+        lines.append(f"| {link(directory)} | {meta['date']} | {WORLDS[meta['world']]} | {_cell(meta['question'])} "
                      f"| {_cell(meta['changes'])} | {command} | {seeds} | {_cell(meta['budget'])} "
                      f"| {_cell(meta['verdict'])} |")
-    return "\n".join([*lines, "", END])
+    return "\n".join([*lines, "", ""])
 
 
-def rebuild(text: str, built: str) -> str:
-    """``text`` with the part between the markers replaced by ``built``."""
-    if START not in text or END not in text:
-        raise ValueError(f"{DOC} lacks the index markers; put these two lines where the index goes:\n{START}\n{END}")
-    head, rest = text.split(START, 1)
-    return head + built + rest.split(END, 1)[1]
+def splice(text: str, body: str, *, start: str = START, end: str = END, name: Path = DOC) -> str:
+    """``text`` with what lies between its ``start`` and ``end`` markers replaced by ``body``."""
+    if start not in text or end not in text:
+        raise ValueError(f"{name} lacks its markers; put these two lines where the built part goes:\n{start}\n{end}")
+    head, rest = text.split(start, 1)
+    return head + start + body + end + rest.split(end, 1)[1]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -99,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         text = DOC.read_text()
-        new = rebuild(text, index())
+        new = splice(text, index())
     except ValueError as error:
         print(error, file=sys.stderr)
         return 1

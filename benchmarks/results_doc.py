@@ -21,6 +21,7 @@ import sys
 from pathlib import Path
 
 import yaml
+from experiments import link, load, splice
 
 from navrl.report.beside import cell, maze_name, table1_beside_markdown, table2_beside_markdown
 from navrl.report.figures import maze_slug, save_figures
@@ -42,27 +43,22 @@ END = "<!-- results end -->"
 _IMPLIED = ("maze=", "trainer.total_steps=", "seed=", "agent=", "progress=")
 
 
-def manifest(path: Path = MANIFEST) -> dict[str, list[Path]]:
-    """maze -> its results directories, checked: each exists and holds a ``learning.json`` of that maze."""
+def manifest(path: Path = MANIFEST) -> dict[str, dict[Path, dict]]:
+    """maze -> {results directory: its ``learning.json``}, checked: each has one, of that maze."""
     data = yaml.safe_load(path.read_text())
     if not isinstance(data, dict) or not all(isinstance(v, list) for v in data.values()):
         raise ValueError(f"{path}: expected 'maze: [results directory, ...]' lines, got {data!r}")
-    out = {}
+    out: dict[str, dict[Path, dict]] = {}
     for maze, names in data.items():
-        dirs = [RESULTS / n for n in names]
-        for d in dirs:
+        out[maze] = {}
+        for d in (RESULTS / n for n in names):
             if not (d / "learning.json").is_file():
                 raise ValueError(f"{path}: {maze} names {d.name}, which has no learning.json "
                                  f"(run benchmarks/learning.py --out {d.relative_to(ROOT)} first)")
-            found = json.loads((d / "learning.json").read_text())["maze"]
-            if found != maze:
-                raise ValueError(f"{path}: {d.name} holds runs of {found}, listed under {maze}")
-        out[maze] = dirs
+            out[maze][d] = json.loads((d / "learning.json").read_text())
+            if out[maze][d]["maze"] != maze:
+                raise ValueError(f"{path}: {d.name} holds runs of {out[maze][d]['maze']}, listed under {maze}")
     return out
-
-
-def _learning(dirs: list[Path]) -> list[dict]:
-    return [json.loads((d / "learning.json").read_text()) for d in dirs]
 
 
 def _configuration(runs: list[dict]) -> str:
@@ -73,17 +69,17 @@ def _configuration(runs: list[dict]) -> str:
     return text + (" (the * agents: `agent.options.reward_clip=true`)" if clip else "")
 
 
-def _protocol(mazes: dict[str, list[Path]]) -> str:
+def _protocol(mazes: dict[str, dict[Path, dict]]) -> str:
     rows = []
-    for maze, dirs in mazes.items():
-        data = _learning(dirs)
+    for maze, results in mazes.items():
+        dirs, data = list(results), list(results.values())
         runs = [r for d in data for r in d["runs"]]
         seeds = {}
         for r in runs:
             seeds.setdefault(r["agent"], set()).add(r["seed"])
         who = ", ".join(f"{paper_name(a)} x {len(s)}" for a, s in sorted(seeds.items()))
         steps = sorted({d["steps"] for d in data})
-        links = ", ".join(f"[`{d.name}`](../{d.relative_to(ROOT).as_posix()}/)" for d in dirs)
+        links = ", ".join(link(d, DOC) for d in dirs)
         name = maze_name(maze) + (f" (`{maze}`)" if maze_name(maze) != maze else "")
         rows.append([name, who, " / ".join(f"{s:,}" for s in steps),
                      _configuration(runs), f"{data[0]['random_return']:.2f}", f"{data[0]['scripted_return']:.1f}",
@@ -92,17 +88,10 @@ def _protocol(mazes: dict[str, list[Path]]) -> str:
                            "Scripted", "Results"], rows)
 
 
-def _groups(mazes: dict[str, list[Path]]):
-    runs = load_runs([d for dirs in mazes.values() for d in dirs], finished_only=True)  # a run going on is not a result yet
-    order = {m: i for i, m in enumerate(mazes)}
-    groups = sorted(group_runs(runs), key=lambda g: (order.get(g.maze, len(order)), g.agent))
-    return groups, max((g.runs for g in groups), default=1)
-
-
-def _readme_table(mazes: dict[str, list[Path]], groups, k: int) -> str:
+def _readme_table(mazes: dict[str, dict[Path, dict]], groups, k: int) -> str:
     rows = []
-    for maze, dirs in mazes.items():
-        data = _learning(dirs)
+    for maze, results in mazes.items():
+        data = list(results.values())
         scripted = data[0]["scripted_return"]
         mine = sorted((g for g in groups if g.maze == maze), key=lambda g: -g.mean_auc(k))
         aucs = " > ".join(cell(f"{paper_name(g.agent)} {g.mean_auc(k):.1f}",
@@ -120,23 +109,19 @@ def _readme_table(mazes: dict[str, list[Path]], groups, k: int) -> str:
                            "% of scripted", "Budget"], rows)
 
 
-def build(mazes: dict[str, list[Path]], *, figures: Path | None = None) -> tuple[str, str]:
+def build(mazes: dict[str, dict[Path, dict]], *, figures: Path | None = None) -> tuple[str, str]:
     """``(docs/results.md, the README's table)``; writes the figures into ``figures`` when given."""
-    groups, k = _groups(mazes)
+    order = {m: i for i, m in enumerate(mazes)}
+    runs = load_runs([d for dirs in mazes.values() for d in dirs], finished_only=True)  # a run going on is not a result yet
+    groups = sorted(group_runs(runs), key=lambda g: (order[g.maze], g.agent))
+    k = max((g.runs for g in groups), default=1)  # every run of a group: its seeds, one configuration
     rows1 = table1_rows(groups, k=k)
     agents, rows2 = table2_rows(groups, k=k)
-    order = {m: i for i, m in enumerate(mazes)}
     rows2.sort(key=lambda r: order[r["maze"]])
     if figures is not None:
         figures.mkdir(parents=True, exist_ok=True)
-        for path in save_figures(groups, figures, k=k, formats=("png",)):
-            if path.name.startswith("auc_sorted_"):  # docs/results.md shows the curves only
-                path.unlink()
-    commands = []
-    for dirs in mazes.values():
-        for d in dirs:
-            meta = yaml.safe_load((d / "experiment.yaml").read_text())
-            commands.append(f"- [`{d.name}`](../{d.relative_to(ROOT).as_posix()}/): `{meta['command']}`")
+        save_figures(groups, figures, k=k, formats=("png",), kinds=("curves",))
+    commands = [f"- {link(d, DOC)}: `{load(d)['command']}`" for results in mazes.values() for d in results]
     figure_lines = [f"![{maze_name(m)}: learning curves, the mean of every run (thick) and each run (thin)]"
                     f"(images/results/curves_{maze_slug(m)}.png)\n" for m in mazes]
     doc = "\n".join([
@@ -177,13 +162,9 @@ def build(mazes: dict[str, list[Path]], *, figures: Path | None = None) -> tuple
     return doc, _readme_table(mazes, groups, k)
 
 
-def splice(text: str, table: str) -> str:
+def splice_readme(text: str, table: str) -> str:
     """The README with the part between its markers replaced by ``table``."""
-    if START not in text or END not in text:
-        raise ValueError(f"{README} lacks the results markers; put these two lines where the table goes:\n"
-                         f"{START}\n{END}")
-    head, rest = text.split(START, 1)
-    return f"{head}{START}\n{table}{END}{rest.split(END, 1)[1]}"
+    return splice(text, "\n" + table, start=START, end=END, name=README)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -194,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
         mazes = manifest()
         doc, table = build(mazes, figures=None if args.check else FIGURES)
         readme_old = README.read_text()
-        readme = splice(readme_old, table)
+        readme = splice_readme(readme_old, table)
     except ValueError as error:
         print(error, file=sys.stderr)
         return 1

@@ -23,7 +23,7 @@ def test_every_results_directory_has_an_experiment_yaml_with_every_key(experimen
 
 def test_the_experiments_index_is_what_its_command_builds(experiments_script: ModuleType) -> None:
     text = experiments_script.DOC.read_text()
-    assert experiments_script.rebuild(text, experiments_script.index()) == text, (
+    assert experiments_script.splice(text, experiments_script.index()) == text, (
         "docs/experiments.md is stale: run `python benchmarks/experiments.py`")
 
 
@@ -31,7 +31,7 @@ def test_docs_results_and_the_readme_table_are_what_their_command_builds(results
     doc, table = results_doc_script.build(results_doc_script.manifest())
     assert results_doc_script.DOC.read_text() == doc, "docs/results.md is stale: run python benchmarks/results_doc.py"
     readme = results_doc_script.README.read_text()
-    assert results_doc_script.splice(readme, table) == readme, "the README's results table is stale"
+    assert results_doc_script.splice_readme(readme, table) == readme, "the README's results table is stale"
 
 
 def _write(directory: Path, text: str) -> Path:

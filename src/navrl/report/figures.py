@@ -98,13 +98,17 @@ def auc_robustness(groups: Sequence[Group], maze: str, *, colours: dict[str, str
 
 
 def save_figures(groups: Sequence[Group], out: str | Path, *, k: int = TOP_K,
-                 formats: Sequence[str] = FORMATS) -> list[Path]:
-    """Writes ``curves_<maze>`` and ``auc_sorted_<maze>`` for every maze in ``groups``; returns the files."""
+                 formats: Sequence[str] = FORMATS, kinds: Sequence[str] = ("curves", "auc_sorted")) -> list[Path]:
+    """Writes ``<kind>_<maze>`` for every maze in ``groups`` and kind asked for; returns the files.
+
+    ``kinds``: ``curves`` (the learning curves) and ``auc_sorted`` (the sorted AUC of all replicas).
+    """
     out = Path(out)
     colours = agent_colours(groups)
+    draw = {"curves": lambda maze: learning_curves(groups, maze, k=k, colours=colours),
+            "auc_sorted": lambda maze: auc_robustness(groups, maze, colours=colours)}
     written: list[Path] = []
     for maze in sorted({g.maze for g in groups}):
-        slug = maze_slug(maze)
-        written += _save(learning_curves(groups, maze, k=k, colours=colours), out / f"curves_{slug}", formats)
-        written += _save(auc_robustness(groups, maze, colours=colours), out / f"auc_sorted_{slug}", formats)
+        for kind in kinds:
+            written += _save(draw[kind](maze), out / f"{kind}_{maze_slug(maze)}", formats)
     return written

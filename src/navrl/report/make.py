@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from navrl.report.beside import table1_beside_markdown, table2_beside_markdown
+from navrl.report.paper import BUDGET_STEPS
 from navrl.report.figures import FORMATS, maze_slug, save_figures
 from navrl.report.groups import TOP_K, Group, group_runs
 from navrl.report.runs import load_runs
@@ -100,7 +101,8 @@ def make_report(roots: Iterable[str | Path], out: str | Path, *, k: int = TOP_K,
     paper = "\n".join([
         "# Beside the paper\n",
         f"Ours (mean of the top {k} runs by AUC; the test columns: the highest-AUC run's eval.json) and, in "
-        "parentheses, the paper's (Mirowski et al., 2017: the top 5 of 64 samples, up to 25M agent steps).\n",
+        f"parentheses, the paper's (Mirowski et al., 2017: the top 5 of 64 samples, up to {BUDGET_STEPS / 1e6:.0f}M agent "
+        "steps).\n",
         "## Table 1\n", table1_beside_markdown(rows1),
         "## Table 2: AUC\n", table2_beside_markdown(agents, rows2)])
     for name, text in (("table1.md", md1), ("table2.md", md2), ("paper.md", paper)):
