@@ -6,4 +6,9 @@ command: python benchmarks/learning.py --maze static_small --agents nav_a3c_d2 -
 compare: python benchmarks/before_after.py benchmarks/results/learning/static_small-const_lr-entropy_3e-3 benchmarks/results/learning/static_small-dmlab --out benchmarks/results/learning/static_small-dmlab/before_after.md
 seeds: [0, 1]
 budget: 3000000 agent steps
-verdict: "Seed 0 reaches half of the scripted score at 2.45M against 2.75M on the earlier world and ends far higher: final 121.9 per episode, 85 % of scripted 143.9 (paper: 119), against 31.4 (54 %); AUC 30.5 against 11.8 (before_after.md). Seed 1 was stopped at 1.54M agent steps (97.3 per episode in its last window, checkpoint in git): the same command with --seeds 1 resumes it."
+verdict: >-
+  Half of the scripted score comes sooner on both seeds (2.45M and 1.41M against 2.75M and 2.03M on
+  the earlier world; before_after.md). Seed 0 ends at 121.9 per episode, 85 % of scripted 143.9
+  (paper: 119), AUC 30.5 against 11.8. Seed 1 peaks at 138.6 (1.91M agent steps), then collapses to
+  the random policy's level within five updates at 1.93M and stays there to 3M (final 6.2, AUC 29.8
+  against 18.5): a constant rate of 3e-4 with the weaker entropy bonus was not stable on seed 1.

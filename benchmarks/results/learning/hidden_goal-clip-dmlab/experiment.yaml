@@ -1,0 +1,29 @@
+date: 2026-12-21
+world: dmlab
+question: >-
+  Do the paper's clipped baselines (Nav A3C*, FF A3C*) take off sooner on hidden_goal on DeepMind
+  Lab's scale than on the earlier world (hidden_goal-clip-chunk40-envs4, seed 0), and does the paper's
+  order with Nav A3C+D2 (hidden_goal-dmlab) hold on the new world?
+changes: >-
+  experiment=hidden_goal's trainer (trainer=batched, sync collector, chunks of 40 over 4 envs), rewards
+  clipped (agent.options.reward_clip=true), 1M agent steps, on DeepMind Lab's scale; Nav A3C* and
+  FF A3C* seed 0
+command: >-
+  python benchmarks/learning.py --maze hidden_goal --agents nav_a3c --steps 1000000 --seeds 0
+  --out benchmarks/results/learning/hidden_goal-clip-dmlab trainer=batched trainer.collector=sync
+  trainer.chunk_len=40 trainer.envs_per_worker=2 agent.options.reward_clip=true && python
+  benchmarks/learning.py --maze hidden_goal --agents ff_a3c --steps 1000000 --seeds 0 --out
+  benchmarks/results/learning/hidden_goal-clip-dmlab trainer=batched trainer.collector=sync
+  trainer.chunk_len=40 trainer.envs_per_worker=2 agent.options.reward_clip=true
+compare: >-
+  python benchmarks/before_after.py benchmarks/results/learning/hidden_goal-clip-chunk40-envs4
+  benchmarks/results/learning/hidden_goal-clip-dmlab --out
+  benchmarks/results/learning/hidden_goal-clip-dmlab/before_after.md
+seeds: [0]
+budget: 1000000 agent steps
+verdict: >-
+  Nav A3C* seed 0 takes off at 250k against 525k on the earlier world and reaches half of the scripted
+  score at 338k against 850k; AUC 81.9 against 18.6, final 121.8 (89 % of scripted 137) against 37.2
+  (53 %) (before_after.md). It is above Nav A3C+D2's seed 0 on the same world (hidden_goal-dmlab, AUC
+  65.8), so on one seed each the paper's order does not hold here. FF A3C* seed 0 was stopped at the
+  session's end (its checkpoint is in git): the second command resumes it.
