@@ -26,4 +26,5 @@ verdict: >-
   score at 338k against 850k; AUC 81.9 against 18.6, final 121.8 (89 % of scripted 137) against 37.2
   (53 %) (before_after.md). It is above Nav A3C+D2's seed 0 on the same world (hidden_goal-dmlab, AUC
   65.8), so on one seed each the paper's order does not hold here. FF A3C* seed 0 was stopped at the
-  session's end (its checkpoint is in git): the second command resumes it.
+  session's end at 596k agent steps (110.4 per episode in its last window; checkpoint in git): the
+  second command resumes it.
