@@ -25,8 +25,9 @@ def cell(ours: str, paper: str | None) -> str:
     return ours if paper is None else f"{ours} ({paper})"
 
 
-def _paper(x: float | None, digits: int = 1, unit: str = "") -> str | None:
-    return None if x is None else f"{x:.{digits}f}{unit}"
+def _paper(x: float | None, digits: int = 1) -> str | None:
+    """The paper's value as :func:`fmt` prints ours, or ``None`` when it gives none."""
+    return None if x is None else fmt(x, digits)
 
 
 def table1_beside_markdown(rows: Sequence[Mapping[str, Any]]) -> str:

@@ -21,9 +21,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from navrl.report.beside import table1_beside_markdown, table2_beside_markdown
-from navrl.report.paper import BUDGET_STEPS
 from navrl.report.figures import FORMATS, maze_slug, save_figures
 from navrl.report.groups import TOP_K, Group, group_runs
+from navrl.report.paper import BUDGET_STEPS
 from navrl.report.runs import load_runs
 from navrl.report.takeoff import TAKEOFF_FACTOR
 from navrl.report.tables import (
