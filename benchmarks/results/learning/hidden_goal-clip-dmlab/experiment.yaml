@@ -22,9 +22,9 @@ compare: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  Nav A3C* seed 0 takes off at 250k against 525k on the earlier world and reaches half of the scripted
-  score at 338k against 850k; AUC 81.9 against 18.6, final 121.8 (89 % of scripted 137) against 37.2
-  (53 %) (before_after.md). It is above Nav A3C+D2's seed 0 on the same world (hidden_goal-dmlab, AUC
-  65.8), so on one seed each the paper's order does not hold here. FF A3C* seed 0 was stopped at the
-  session's end at 596k agent steps (110.4 per episode in its last window; checkpoint in git): the
-  second command resumes it.
+  Both baselines take off sooner than on the earlier world: Nav A3C* seed 0 at 250k against 525k
+  (half of the scripted score at 338k against 850k; AUC 81.9 against 18.6, final 121.8, 89 % of
+  scripted 137, against 37.2), FF A3C* seed 0 at 312k against 638k (half scripted at 425k against
+  never; AUC 74.3 against 10.6, final 109.0, 80 %, against 20.5) (before_after.md). On one seed each
+  the paper's order does not hold on the new world: Nav A3C* 81.9 > FF A3C* 74.3 > Nav A3C+D2 65.8
+  (hidden_goal-dmlab).
