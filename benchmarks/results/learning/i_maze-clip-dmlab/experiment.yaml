@@ -16,4 +16,5 @@ command: >-
 seeds: [0]
 budget: 2000000 agent steps
 verdict: >-
-  Running: FF A3C* seed 0, then Nav A3C* seed 0; the same commands resume them from their checkpoints.
+  Running: FF A3C* seed 0 was cut by the session's end at 321k agent steps (10.4 per episode in its
+  last window; random 8.85), its checkpoint in git; the first command resumes it, then Nav A3C* seed 0.
