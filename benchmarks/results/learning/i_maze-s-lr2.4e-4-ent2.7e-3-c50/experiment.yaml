@@ -15,4 +15,6 @@ command: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  Running.
+  All three leave random, in the paper's order: AUC Nav A3C+D2 44.2 > Nav A3C* 24.3 > FF A3C* 18.4,
+  finals 58.2, 36.1, 40.4 (random 8.85). Nav A3C+D2 peaks at 71 per episode (0.5-0.6M) and falls back
+  to about 40; Nav A3C* leaves random at 0.4M, FF A3C* climbs slowly from 0.2M, 37 over its last 100k.
