@@ -15,4 +15,6 @@ command: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  Running.
+  Running: FF A3C* done (AUC 22.5, final 38.2; it leaves random at 0.2M agent steps and climbs to 35
+  over 0.9-1M); still to run, the first command (Nav A3C+D2) and the second with --agents nav_a3c only
+  (FF A3C*'s checkpoint is not in git, and training a finished run again without it would start over).
