@@ -15,7 +15,7 @@ budget: 2000000 agent steps
 verdict: >-
   No: its policy never leaves uniform (entropy 2.06 over the first 250k agent steps, 1.99 over the
   last; uniform is 2.08) while the value learns the apples (explained variance 0.26 -> 0.73); AUC 11.5,
-  final 12.1 (random 8.85). navrl-eval episodes=100 (ff_a3c-clip-seed0/eval.json): goals 33/100, score
-  8, latency 21.4 s : 20.8 s (paper 94/100, 102, 9.3 s : 9.0 s). Clipped, a goal is worth one apple; unclipped
-  under the same entropy bonus of 1e-2, Nav A3C+D2's entropy fell to 0.49 (i_maze-dmlab). Nav A3C* was not run at this setting (the I-maze screen
-  took its place).
+  final 12.1 (random 8.85). navrl-eval episodes=100 (ff_a3c-clip-seed0/eval.json): goals 33/100,
+  score 8, latency 21.4 s : 20.8 s (paper 94/100, 102, 9.3 s : 9.0 s). Unclipped, under the same
+  entropy bonus of 1e-2, Nav A3C+D2's entropy fell to 0.49 (i_maze-dmlab). Nav A3C* was not run at
+  this setting (the I-maze screen took its place).
