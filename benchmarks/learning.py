@@ -11,7 +11,9 @@ scripted controller's return on the same maze, and writes under ``--out`` (defau
 final score, wall time and curve) and ``learning.png`` (the curves against the random
 and scripted returns). A call that runs a subset merges its runs into the file
 (replacing runs of the same agent and seed), so a table can be built over several
-sittings; a run cut short resumes from its checkpoint when the call is repeated.
+sittings; a run cut short resumes from its checkpoint when the call is repeated, and
+a finished run whose checkpoint is gone (a clone of committed results) is kept as it
+is rather than trained again.
 The paper's reward-clipped "*" agents: ``--agents nav_a3c agent.options.reward_clip=true``
 (labelled ``nav_a3c*`` in ``learning.json``, run directory ``nav_a3c-clip-seedS``).
 Budgets: at about 1000 agent steps/s here (84 x 84), a run of 150k agent steps takes
@@ -37,6 +39,7 @@ from navrl import keys  # noqa: E402
 from navrl.envs.controller import run_episode  # noqa: E402
 from navrl.report.names import agent_label  # noqa: E402
 from navrl.train import TrainConfig, compose, train  # noqa: E402
+from navrl.train.checkpoint import checkpoint_path  # noqa: E402
 
 AGENTS = ("nav_a3c_d2", "nav_a3c", "ff_a3c")
 
@@ -71,6 +74,21 @@ def run_name(cfg: TrainConfig) -> tuple[str, str]:
     return label, f"{label.replace('*', '-clip')}-seed{cfg.seed}"
 
 
+def finished_without_checkpoint(cfg: TrainConfig, run_dir: Path) -> dict | None:
+    """The summary of a run that reached ``cfg.total_steps`` and has no checkpoint left, else ``None``.
+
+    Such a run cannot be resumed; ``train`` refuses it, and a call over several runs keeps it.
+    """
+    path = run_dir / "summary.json"
+    if checkpoint_path(run_dir).exists() or not path.exists():
+        return None
+    summary = json.loads(path.read_text())
+    if int(summary.get("agent_steps", 0)) < cfg.total_steps:
+        return None
+    print(f"{run_dir}: finished at {summary['agent_steps']} agent steps and without its checkpoint; kept")
+    return summary
+
+
 def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] = (0, 1),
         overrides: tuple[str, ...] = ("maze=tiny", "trainer=batched")) -> dict:
     out.mkdir(parents=True, exist_ok=True)
@@ -91,7 +109,7 @@ def run(out: Path, *, agents: tuple[str, ...] = AGENTS, seeds: tuple[int, ...] =
             cfg = train_config(agent, seed, list(overrides))
             label, name = run_name(cfg)
             run_dir = out / name
-            summary = train(cfg, run_dir)
+            summary = finished_without_checkpoint(cfg, run_dir) or train(cfg, run_dir)
             with (run_dir / "curve.csv").open() as f:
                 curve = [(int(r["agent_steps"]), float(r["mean_return"])) for r in csv.DictReader(f)]
             result["runs"] = [r for r in result["runs"] if (r["agent"], r["seed"]) != (label, seed)]

@@ -62,10 +62,19 @@ def manifest(path: Path = MANIFEST) -> dict[str, dict[Path, dict]]:
 
 
 def _configuration(runs: list[dict]) -> str:
-    overrides = list(dict.fromkeys(o for r in runs for o in r["overrides"] if not o.startswith(_IMPLIED)))
-    clip = [o for o in overrides if o.startswith("agent.options.reward_clip")]
-    shared = [o for o in overrides if o not in clip]
-    text = " ".join(f"`{o}`" for o in shared) or "the defaults"
+    """The overrides of a maze's runs: once when every agent shares them, else common part and each agent's own."""
+    per_agent: dict[str, list[str]] = {}
+    for r in runs:
+        own = per_agent.setdefault(r["agent"], [])
+        own += [o for o in r["overrides"] if not o.startswith(_IMPLIED) and o not in own]
+    clip = any(o.startswith("agent.options.reward_clip") for own in per_agent.values() for o in own)
+    per_agent = {a: [o for o in own if not o.startswith("agent.options.reward_clip")] for a, own in per_agent.items()}
+    common = [o for o in next(iter(per_agent.values()), []) if all(o in own for own in per_agent.values())]
+    text = " ".join(f"`{o}`" for o in common) or "the defaults"
+    extra = {a: [o for o in own if o not in common] for a, own in sorted(per_agent.items())}
+    if any(extra.values()):
+        text += "; " + "; ".join(f"{paper_name(a)}: " + (" ".join(f"`{o}`" for o in own) or "nothing more")
+                                 for a, own in extra.items())
     return text + (" (the * agents: `agent.options.reward_clip=true`)" if clip else "")
 
 

@@ -85,3 +85,15 @@ def test_table2_puts_the_papers_value_beside_ours_and_bolds_our_best() -> None:
     text = table2_beside_markdown(["ff_a3c", "nav_a3c*", "nav_a3c_d2"], rows)
     assert text.splitlines()[2] == "| **Static 1** | — | 20.0 (60.1) | **50.0** (104.3) |"
     assert cell("1.0", None) == "1.0"
+
+
+def test_the_configuration_column_names_each_agents_own_overrides(results_doc_script: ModuleType) -> None:
+    same = [{"agent": a, "overrides": ["maze=i_maze", "trainer=batched", "trainer.lr=2e-4", *clip]}
+            for a, clip in (("nav_a3c_d2", []), ("ff_a3c*", ["agent.options.reward_clip=true"]))]
+    assert results_doc_script._configuration(same) == (
+        "`trainer=batched` `trainer.lr=2e-4` (the * agents: `agent.options.reward_clip=true`)")
+    own = [{"agent": "nav_a3c_d2", "overrides": ["trainer=batched", "trainer.lr=1e-4", "seed=1"]},
+           {"agent": "ff_a3c*", "overrides": ["trainer=batched", "agent.options.reward_clip=true"]}]
+    assert results_doc_script._configuration(own) == (
+        "`trainer=batched`; FF A3C*: nothing more; Nav A3C+D2: `trainer.lr=1e-4` "
+        "(the * agents: `agent.options.reward_clip=true`)")

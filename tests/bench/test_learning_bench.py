@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
 from types import ModuleType
 
 
@@ -22,3 +24,19 @@ def test_overrides_may_come_before_between_and_after_the_options(learning_benchm
     assert args.overrides == ["trainer=batched", "trainer.collector=sync", "agent.options.reward_scale=0.1"]
     assert (args.maze, args.seeds, str(args.out)) == ("hidden_goal", "0", "x")
     assert learning_benchmark.parse_args([]).overrides == ["trainer=batched"]
+
+
+def test_a_finished_run_without_its_checkpoint_is_kept_not_trained_again(learning_benchmark: ModuleType,
+                                                                         tmp_path: Path) -> None:
+    bench = learning_benchmark
+    cfg = bench.train_config("ff_a3c", 0, ["maze=tiny", "trainer=batched", "trainer.total_steps=1000"])
+    run = tmp_path / "ff_a3c-seed0"
+    run.mkdir()
+    (run / "summary.json").write_text(json.dumps({"auc": 3.0, "agent_steps": 1000}))
+    assert bench.finished_without_checkpoint(cfg, run) == {"auc": 3.0, "agent_steps": 1000}
+    (run / "summary.json").write_text(json.dumps({"auc": 3.0, "agent_steps": 600}))  # cut: train refuses it
+    assert bench.finished_without_checkpoint(cfg, run) is None
+    (run / "checkpoints").mkdir()
+    (run / "checkpoints" / "last.pt").write_bytes(b"")  # resumable: train resumes it
+    (run / "summary.json").write_text(json.dumps({"auc": 3.0, "agent_steps": 1000}))
+    assert bench.finished_without_checkpoint(cfg, run) is None

@@ -84,6 +84,16 @@ def test_resuming_with_another_agent_is_refused_and_the_run_is_kept(trained, tmp
     assert checkpoint_path(trained).read_bytes() == before
 
 
+def test_a_finished_run_without_its_checkpoint_is_refused_and_kept(trained, tmp_path) -> None:
+    run = Path(shutil.copytree(trained, tmp_path / "clone"))  # as a clone of committed results has it
+    (run / "summary.json").write_text('{"auc": 1.0, "agent_steps": 200}\n')
+    checkpoint_path(run).unlink()
+    kept = {name: (run / name).read_bytes() for name in ("curve.csv", "summary.json", "train_config.json")}
+    with pytest.raises(CheckpointError, match=r"finished run \(summary.json\) but no checkpoint .* new run directory"):
+        train(_config(total_steps=400), run)
+    assert {name: (run / name).read_bytes() for name in kept} == kept
+
+
 def test_loading_into_another_agent_or_env_names_the_difference(trained) -> None:
     path = checkpoint_path(trained)
     env = navrl.make_env("tiny", seed=0, **MAZE["options"])

@@ -53,6 +53,30 @@ def test_a_short_partial_last_window_is_not_the_final_score() -> None:
     assert curve.auc == pytest.approx((10 * 100 + 90 * 8) / 108)
 
 
+def test_a_late_report_after_the_last_window_closed_at_the_budget_counts_in_it(tmp_path) -> None:
+    curve = LearningCurve(tmp_path / "curve.csv", window=100)
+    curve.add_episode(60, 2.0)
+    curve.advance(200)  # the budget: windows (0, 100] and (100, 200] close
+    curve.add_episode(190, 8.0)  # a worker's episode that ended in (100, 200], reported after
+    curve.add_episode(200, 10.0)
+    curve.finish(200)
+    rows = list(csv.DictReader((tmp_path / "curve.csv").open()))
+    assert [(r["agent_steps"], r["episodes"], r["mean_return"]) for r in rows] == [("100", "1", "2"), ("200", "2", "9")]
+    assert sum(p.episodes for p in curve.points) == 3 and curve.final_score == 9.0
+
+
+def test_restart_drops_the_rows_of_a_run_cut_before_its_first_checkpoint(tmp_path, caplog) -> None:
+    old = LearningCurve(tmp_path / "curve.csv", window=100)
+    old.start()
+    old.add_episode(50, 2.0)
+    old.advance(200)
+    new = LearningCurve(tmp_path / "curve.csv", window=100)
+    with caplog.at_level("WARNING"):
+        new.restart()
+    assert "dropping 2 rows" in caplog.text
+    assert (tmp_path / "curve.csv").read_text() == "agent_steps,env_steps,episodes,mean_return\n"
+
+
 def test_curve_state_round_trip_rewrites_csv(tmp_path) -> None:
     a = LearningCurve(tmp_path / "curve.csv", window=10)
     for step in range(1, 36, 5):

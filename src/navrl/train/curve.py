@@ -25,7 +25,7 @@ import io
 import json
 import logging
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -75,6 +75,16 @@ class LearningCurve:
         if self.path is not None and (not self.path.exists() or self.path.stat().st_size == 0):
             atomic_write_text(self.path, _csv_text([]))
 
+    def restart(self) -> None:
+        """Starts ``curve.csv`` afresh (a run that starts from step 0); warns when it drops rows."""
+        if self.path is not None and self.path.exists() and self.path.stat().st_size > 0:
+            with self.path.open() as f:
+                rows = max(0, sum(1 for _ in f) - 1)
+            if rows:
+                logger.warning("%s: dropping %d rows of a run cut before its first checkpoint; "
+                               "this run starts at agent step 0", self.path, rows)
+            atomic_write_text(self.path, _csv_text([]))
+
     def add_episode(self, agent_step: int, episode_return: float) -> None:
         """Records an episode that finished at ``agent_step`` (global count of agent steps).
 
@@ -90,11 +100,27 @@ class LearningCurve:
             self._close(self._start + self.window)
 
     def finish(self, agent_steps: int) -> None:
-        """Closes the windows up to ``agent_steps`` and a partial last window with episodes in it."""
+        """Closes the windows up to ``agent_steps`` and a partial last window with episodes in it.
+
+        Episodes reported after the last window closed at exactly ``agent_steps`` (an
+        asynchronous worker's late report at the budget) have no window left to open:
+        they count in the last one, as a late report counts in the open window.
+        """
         self.advance(agent_steps)
         if self._returns and agent_steps > self._start:
             self._close(agent_steps)
+        elif self._returns and self.points:
+            self._merge_into_last()
         self._finished = True
+
+    def _merge_into_last(self) -> None:
+        last = self.points[-1]
+        n = last.episodes + len(self._returns)
+        total = (last.mean_return * last.episodes if last.episodes else 0.0) + sum(self._returns)
+        self.points[-1] = replace(last, episodes=n, mean_return=total / n)
+        self._returns = []
+        if self.path is not None:  # one atomic rewrite, as on resume
+            atomic_write_text(self.path, _csv_text(self.points))
 
     def _close(self, end: int) -> None:
         n = len(self._returns)

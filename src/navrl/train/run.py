@@ -157,6 +157,8 @@ class Run:
         path = checkpoint_path(self.dir)
         remove_stale_temporaries(path.parent)  # a write that a kill interrupted; last.pt is intact
         if not path.exists():
+            self._refuse_finished_without_checkpoint(path)
+            self.curve.restart()  # rows of a run cut before its first checkpoint belong to no run now
             return False
         payload = load_checkpoint(path, agent=self.agent)
         self._check_same_run(path, payload["extra"].get("config"))
@@ -177,6 +179,17 @@ class Run:
         set_rng_state(payload["rng"])
         logger.info("resumed %s at %d agent steps (%d updates)", path, self.agent_steps, self.updates)
         return True
+
+    def _refuse_finished_without_checkpoint(self, path: Path) -> None:
+        """A ``summary.json`` without ``last.pt`` is a finished run (a clone of its results, or a
+        deleted checkpoint): training it again would start over and overwrite its curve and summary."""
+        summary = self.dir / "summary.json"
+        if summary.exists():
+            raise CheckpointError(
+                f"{self.dir} holds a finished run ({summary.name}) but no checkpoint ({path}), so it cannot be "
+                f"resumed or extended, and training here would start over on top of its curve.csv and "
+                f"summary.json: train in a new run directory, restore {path.name} to {path.parent}, or move the "
+                f"old run's files away to start this one afresh")
 
     def _check_same_run(self, path: Path, saved: dict[str, Any] | None) -> None:
         if not saved:
