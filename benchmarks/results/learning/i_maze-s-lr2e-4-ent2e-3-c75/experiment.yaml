@@ -16,5 +16,6 @@ seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
   Running: FF A3C* done (AUC 22.5, final 38.2; it leaves random at 0.2M agent steps and climbs to 35
-  over 0.9-1M); still to run, the first command (Nav A3C+D2) and the second with --agents nav_a3c only
-  (FF A3C*'s checkpoint is not in git, and training a finished run again without it would start over).
+  over 0.9-1M); Nav A3C+D2 done (AUC 31.9, final 49.0, below sample 1's 44.2; it climbs to 47 per
+  episode at 0.9-1M and its entropy falls to 1.0); still to run, the second command with
+  --agents nav_a3c only.
