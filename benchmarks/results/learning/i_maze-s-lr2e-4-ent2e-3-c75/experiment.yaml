@@ -15,7 +15,10 @@ command: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  Running: FF A3C* done (AUC 22.5, final 38.2; it leaves random at 0.2M agent steps and climbs to 35
-  over 0.9-1M); Nav A3C+D2 done (AUC 31.9, final 49.0, below sample 1's 44.2; it climbs to 47 per
-  episode at 0.9-1M and its entropy falls to 1.0); still to run, the second command with
-  --agents nav_a3c only.
+  AUC Nav A3C+D2 31.9 > FF A3C* 22.5 > Nav A3C* 21.3, all below sample 1's (44.2, 18.4 for FF A3C*
+  excepted, 24.3). Nav A3C+D2 climbs to 47 per episode at 0.9-1M (final 49.0), its entropy down to
+  1.0. FF A3C* leaves random at 0.2M and climbs to 35 (final 38.2). Nav A3C* leaves random at 0.3M,
+  holds 40-50 per episode over 0.8-0.95M, then falls back to random within 25k agent steps at 0.95M
+  (final 8.8; its entropy back from 1.5 to 1.95 and a gradient norm of 64 just before), as Static 1's
+  Nav A3C+D2 seed 1 did under a constant rate. FF A3C* ran in the same directory first (its
+  checkpoint out of git), then the second command with --agents nav_a3c.
