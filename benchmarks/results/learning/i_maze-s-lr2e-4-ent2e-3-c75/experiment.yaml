@@ -15,8 +15,8 @@ command: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  AUC Nav A3C+D2 31.9 > FF A3C* 22.5 > Nav A3C* 21.3, all below sample 1's (44.2, 18.4 for FF A3C*
-  excepted, 24.3). Nav A3C+D2 climbs to 47 per episode at 0.9-1M (final 49.0), its entropy down to
+  AUC Nav A3C+D2 31.9 > FF A3C* 22.5 > Nav A3C* 21.3; against sample 1, Nav A3C+D2 and Nav A3C*
+  lower (44.2, 24.3), FF A3C* higher (18.4). Nav A3C+D2 climbs to 47 per episode at 0.9-1M (final 49.0), its entropy down to
   1.0. FF A3C* leaves random at 0.2M and climbs to 35 (final 38.2). Nav A3C* leaves random at 0.3M,
   holds 40-50 per episode over 0.8-0.95M, then falls back to random within 25k agent steps at 0.95M
   (final 8.8; its entropy back from 1.5 to 1.95 and a gradient norm of 64 just before), as Static 1's
