@@ -15,7 +15,7 @@ command: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  Running: Nav A3C+D2 done (AUC 38.9, final 17.1). It leaves random within 0.1M agent steps, its
-  entropy down to 0.44 over 0.25-0.5M, swings between 11 and 57 per episode to 0.35M, holds 46-73
-  over 0.4-0.75M, then falls to 15-27 from 0.8M to the end, its entropy back up to 1.1. Still to run,
-  the second command (FF A3C*, Nav A3C*).
+  AUC Nav A3C+D2 38.9 > Nav A3C* 22.0 > FF A3C* 18.3, the paper's order. Nav A3C+D2 leaves random
+  within 0.1M agent steps, its entropy down to 0.44 over 0.25-0.5M, holds 46-73 per episode over
+  0.4-0.75M, then falls to 15-27 from 0.8M to the end (final 17.1), its entropy back up to 1.1. Nav
+  A3C* swings between 14 and 35 per 100k (final 18.8), FF A3C* climbs slowly to 22-25 (final 30.4).
