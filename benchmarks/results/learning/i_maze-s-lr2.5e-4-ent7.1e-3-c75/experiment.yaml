@@ -17,5 +17,6 @@ budget: 1000000 agent steps
 verdict: >-
   Running: Nav A3C+D2 done (AUC 34.6, final 28.2). It climbs to 46-59 per 100k agent steps over
   0.3-0.8M, then falls to 22-27 over the last 0.2M, its entropy rising from 1.05 (0.25-0.5M) to 1.75
-  (0.75-1M). Still to run, the second command (FF A3C*, Nav A3C*); FF A3C* was cut at the session's
-  end with its checkpoint carried in git, and the same command resumes it.
+  (0.75-1M). Still to run, the second command (FF A3C*, Nav A3C*). FF A3C* was cut at 572k agent
+  steps at the session's end (16 per episode over its last 100k, its entropy still 2.04), its
+  checkpoint carried in git: the same command resumes it.
