@@ -40,6 +40,7 @@ from navrl.envs.controller import run_episode  # noqa: E402
 from navrl.report.names import agent_label  # noqa: E402
 from navrl.train import TrainConfig, compose, train  # noqa: E402
 from navrl.train.checkpoint import checkpoint_path  # noqa: E402
+from navrl.train.run import summary_path  # noqa: E402
 
 AGENTS = ("nav_a3c_d2", "nav_a3c", "ff_a3c")
 
@@ -79,7 +80,7 @@ def finished_without_checkpoint(cfg: TrainConfig, run_dir: Path) -> dict | None:
 
     Such a run cannot be resumed; ``train`` refuses it, and a call over several runs keeps it.
     """
-    path = run_dir / "summary.json"
+    path = summary_path(run_dir)
     if checkpoint_path(run_dir).exists() or not path.exists():
         return None
     summary = json.loads(path.read_text())

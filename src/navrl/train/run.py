@@ -100,6 +100,11 @@ def env_seed(seed: int, stream: int, index: int) -> int:
     return seed * 1_000_003 + stream * 10_007 + index
 
 
+def summary_path(run_dir: str | Path) -> Path:
+    """``<run_dir>/summary.json``, written when a run finishes."""
+    return Path(run_dir) / "summary.json"
+
+
 def build_agent(cfg: TrainConfig) -> tuple[Agent, int]:
     """The agent sized for the configured env, and the env's action repeat."""
     probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.env_kwargs())
@@ -183,7 +188,7 @@ class Run:
     def _refuse_finished_without_checkpoint(self, path: Path) -> None:
         """A ``summary.json`` without ``last.pt`` is a finished run (a clone of its results, or a
         deleted checkpoint): training it again would start over and overwrite its curve and summary."""
-        summary = self.dir / "summary.json"
+        summary = summary_path(self.dir)
         if summary.exists():
             raise CheckpointError(
                 f"{self.dir} holds a finished run ({summary.name}) but no checkpoint ({path}), so it cannot be "
@@ -301,7 +306,7 @@ class Run:
         if self.logger is not None and hasattr(self.logger, "experiment") and hasattr(self.logger.experiment, "save"):
             self.logger.experiment.save()
         random_score, scripted_score = known_scores(self.cfg.maze.name)
-        summary = write_summary(self.dir / "summary.json", self.curve, agent_steps=self.agent_steps,
+        summary = write_summary(summary_path(self.dir), self.curve, agent_steps=self.agent_steps,
                                 wall_s=self.elapsed, trainer=self.trainer, agent=self.cfg.agent.name,
                                 maze=self.cfg.maze.name, updates=self.updates, episodes=self.episodes,
                                 skipped_updates=self.guard.skipped, worker_restarts=self.worker_restarts,
