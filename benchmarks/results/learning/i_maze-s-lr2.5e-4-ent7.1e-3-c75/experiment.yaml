@@ -15,8 +15,10 @@ command: >-
 seeds: [0]
 budget: 1000000 agent steps
 verdict: >-
-  Running: Nav A3C+D2 done (AUC 34.6, final 28.2). It climbs to 46-59 per 100k agent steps over
-  0.3-0.8M, then falls to 22-27 over the last 0.2M, its entropy rising from 1.05 (0.25-0.5M) to 1.75
-  (0.75-1M). Still to run, the second command (FF A3C*, Nav A3C*). FF A3C* was cut at 572k agent
-  steps at the session's end (16 per episode over its last 100k, its entropy still 2.04), its
-  checkpoint carried in git: the same command resumes it.
+  Nav A3C+D2 first again, the two clipped agents the lowest of the screen: AUC Nav A3C+D2 34.6 > Nav
+  A3C* 18.1 > FF A3C* 16.5 (finals 28.2, 38.2, 21.5). Nav A3C+D2 climbs to 46-59 per 100k agent steps
+  over 0.3-0.8M, then falls to 22-27 over the last 0.2M, its entropy rising from 1.05 (0.25-0.5M) to
+  1.75 (0.75-1M). The strongest entropy bonus of the four holds both clipped agents near uniform
+  (entropy 1.96 and 1.89 over the last 250k; uniform is 2.08) until 0.8M, after which they climb (FF
+  A3C* 27-28 per 100k, Nav A3C* 28-32). FF A3C* was cut at 572k agent steps by a session's end and
+  resumed from its checkpoint.
