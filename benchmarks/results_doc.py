@@ -71,10 +71,12 @@ def _configuration(runs: list[dict]) -> str:
     per_agent = {a: [o for o in own if not o.startswith("agent.options.reward_clip")] for a, own in per_agent.items()}
     common = [o for o in next(iter(per_agent.values()), []) if all(o in own for own in per_agent.values())]
     text = " ".join(f"`{o}`" for o in common) or "the defaults"
-    extra = {a: [o for o in own if o not in common] for a, own in sorted(per_agent.items())}
-    if any(extra.values()):
-        text += "; " + "; ".join(f"{paper_name(a)}: " + (" ".join(f"`{o}`" for o in own) or "nothing more")
-                                 for a, own in extra.items())
+    extra: dict[tuple[str, ...], list[str]] = {}  # agents with the same own overrides, named together
+    for a, own in sorted(per_agent.items()):
+        extra.setdefault(tuple(o for o in own if o not in common), []).append(paper_name(a))
+    if any(extra):
+        text += "; " + "; ".join(" and ".join(agents) + ": " + (" ".join(f"`{o}`" for o in own) or "nothing more")
+                                 for own, agents in extra.items())
     return text + (" (the * agents: `agent.options.reward_clip=true`)" if clip else "")
 
 

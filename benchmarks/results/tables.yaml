@@ -1,7 +1,7 @@
 # The results directories behind docs/results.md and the README's results table, per maze
 # (python benchmarks/results_doc.py). Every directory: one configuration, on DeepMind Lab's scale.
 # The paper's mazes first, in its tables' order, then ours.
-i_maze: [i_maze-dmlab, i_maze-clip-dmlab]
+i_maze: [i_maze-best]
 static_small: [static_small-dmlab]
 tiny: [tiny-dmlab]
 hidden_goal: [hidden_goal-dmlab, hidden_goal-clip-dmlab]

@@ -97,3 +97,8 @@ def test_the_configuration_column_names_each_agents_own_overrides(results_doc_sc
     assert results_doc_script._configuration(own) == (
         "`trainer=batched`; FF A3C*: nothing more; Nav A3C+D2: `trainer.lr=1e-4` "
         "(the * agents: `agent.options.reward_clip=true`)")
+    shared = [{"agent": a, "overrides": ["trainer=batched", lr]}
+              for a, lr in (("nav_a3c_d2", "trainer.lr=2.4e-4"), ("nav_a3c*", "trainer.lr=2.4e-4"),
+                            ("ff_a3c*", "trainer.lr=2e-4"))]
+    assert results_doc_script._configuration(shared) == (
+        "`trainer=batched`; FF A3C*: `trainer.lr=2e-4`; Nav A3C* and Nav A3C+D2: `trainer.lr=2.4e-4`")
