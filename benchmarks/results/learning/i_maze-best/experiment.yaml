@@ -21,4 +21,12 @@ command: >-
 seeds: [0, 1]
 budget: 2000000 agent steps
 verdict: >-
-  Running: Nav A3C+D2 seed 0 first, then Nav A3C* and FF A3C* seed 0, then the seeds 1.
+  Running; seed 0 done for all three. AUC Nav A3C+D2 54.8 > FF A3C* 38.6 > Nav A3C* 35.6 (finals 91.9,
+  82.6, 36.1; random 8.85, scripted 277.3), so FF A3C* and Nav A3C* swap places against the paper's
+  order on this seed. Nav A3C+D2 falls from 71 to 37 per 100k agent steps at 0.7M and climbs back to
+  60-75 over 1.1-2M; FF A3C* climbs all run (79 over its last 100k); Nav A3C* holds 40-58 from 1.1M.
+  navrl-eval episodes=100 of Nav A3C+D2 seed 0 (nav_a3c_d2-seed0/eval.json): goals 100/100, score
+  71.5, latency 7.75 s to the first goal and 8.01 s to later ones (paper 8.8 s : 2.5 s): it searches
+  the arms after each respawn (eval/trajectories.png), as at the defaults (i_maze-dmlab); position
+  accuracy 86.4 % (paper 62.3). Nav A3C+D2 seed 1 was cut by the session's end, its checkpoint
+  carried in git: the command resumes it; FF A3C* and Nav A3C* seed 1 are still to run.

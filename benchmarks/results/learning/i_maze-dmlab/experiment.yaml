@@ -6,8 +6,9 @@ question: >-
   first finds it (the paper: 8.8 s to the first goal, 2.5 s to later ones)?
 changes: >-
   none from the defaults (trainer=batched, the async collector, chunks of 10 over 16 envs, entropy
-  1e-2, the rate annealed) but the budget, 2M agent steps (70 minutes here at 473 agent steps/s); the maze's agents of the paper-tables
-  protocol share this configuration (the * agents in i_maze-clip-dmlab add reward clipping)
+  1e-2, the rate annealed) but the budget, 2M agent steps (70 minutes here at 473 agent steps/s); the
+  paper-tables protocol's first configuration for the maze (FF A3C* in i_maze-clip-dmlab), replaced by
+  the I-maze screen's (i_maze-best) when the clipped FF A3C* did not leave uniform under it
 command: >-
   python benchmarks/learning.py --maze i_maze --agents nav_a3c_d2 --seeds 0 --steps 2000000 --out
   benchmarks/results/learning/i_maze-dmlab trainer=batched
