@@ -28,5 +28,6 @@ verdict: >-
   navrl-eval episodes=100 of Nav A3C+D2 seed 0 (nav_a3c_d2-seed0/eval.json): goals 100/100, score
   71.5, latency 7.75 s to the first goal and 8.01 s to later ones (paper 8.8 s : 2.5 s): it searches
   the arms after each respawn (eval/trajectories.png), as at the defaults (i_maze-dmlab); position
-  accuracy 86.4 % (paper 62.3). Nav A3C+D2 seed 1 was cut by the session's end, its checkpoint
-  carried in git: the command resumes it; FF A3C* and Nav A3C* seed 1 are still to run.
+  accuracy 86.4 % (paper 62.3). Nav A3C+D2 seed 1 was stopped at 311k agent steps to test a map whose
+  corridor ends can be told apart (i_maze_cues-s1), its checkpoint carried in git: the command resumes
+  it; FF A3C* and Nav A3C* seed 1 are still to run.
