@@ -21,4 +21,6 @@ compare: >-
 seeds: [0]
 budget: 2000000 agent steps
 verdict: >-
-  Running: started at the end of a session, to be cut there and resumed from its carried checkpoint.
+  Running: cut at 708k agent steps by the session's end (19, 30, 27, 41, 38, 55, 59 per 100k, as
+  i_maze-best's seed 0 on the map without the two panels: 21, 27, 32, 49, 65, 71, 61), its checkpoint
+  carried in git: the command resumes it.
