@@ -40,7 +40,7 @@ from navrl.envs.controller import run_episode  # noqa: E402
 from navrl.report.names import agent_label  # noqa: E402
 from navrl.train import TrainConfig, compose, train  # noqa: E402
 from navrl.train.checkpoint import checkpoint_path  # noqa: E402
-from navrl.train.run import summary_path  # noqa: E402
+from navrl.train.curve import summary_path  # noqa: E402
 
 AGENTS = ("nav_a3c_d2", "nav_a3c", "ff_a3c")
 

@@ -74,7 +74,7 @@ def _configuration(runs: list[dict]) -> str:
     extra: dict[tuple[str, ...], list[str]] = {}  # agents with the same own overrides, named together
     for a, own in sorted(per_agent.items()):
         extra.setdefault(tuple(o for o in own if o not in common), []).append(paper_name(a))
-    if any(extra):
+    if any(own for own in extra):  # some agent has overrides of its own
         text += "; " + "; ".join(" and ".join(agents) + ": " + (" ".join(f"`{o}`" for o in own) or "nothing more")
                                  for own, agents in extra.items())
     return text + (" (the * agents: `agent.options.reward_clip=true`)" if clip else "")

@@ -31,6 +31,14 @@ from typing import Any
 
 from navrl.train.atomic import atomic_write_text
 
+CURVE_FILE = "curve.csv"  # in a run directory: the learning curve, one row per window
+SUMMARY_FILE = "summary.json"  # in a run directory: written by write_summary when the run finishes
+
+
+def summary_path(run_dir: str | Path) -> Path:
+    """``<run_dir>/summary.json``, written when a run finishes."""
+    return Path(run_dir) / SUMMARY_FILE
+
 logger = logging.getLogger(__name__)
 
 #: The paper's window: 5e4 env steps, i.e. 12,500 agent steps at action repeat 4.

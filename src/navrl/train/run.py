@@ -39,7 +39,7 @@ from navrl.train.checkpoint import (
     with_defaults,
 )
 from navrl.train.config import TrainConfig
-from navrl.train.curve import LearningCurve, write_summary
+from navrl.train.curve import CURVE_FILE, LearningCurve, summary_path, write_summary
 from navrl.train.curve_plot import plot_curve
 from navrl.train.guard import NonFiniteGuard
 from navrl.train.signals import GracefulStop, TrainingInterrupted, prepare_worker_process
@@ -100,11 +100,6 @@ def env_seed(seed: int, stream: int, index: int) -> int:
     return seed * 1_000_003 + stream * 10_007 + index
 
 
-def summary_path(run_dir: str | Path) -> Path:
-    """``<run_dir>/summary.json``, written when a run finishes."""
-    return Path(run_dir) / "summary.json"
-
-
 def build_agent(cfg: TrainConfig) -> tuple[Agent, int]:
     """The agent sized for the configured env, and the env's action repeat."""
     probe = navrl.make_env(cfg.maze.name, seed=0, **cfg.env_kwargs())
@@ -136,7 +131,7 @@ class Run:
                  *, action_repeat: int, trainer: str) -> None:
         self.dir = Path(run_dir)
         self.cfg, self.agent, self.optimizer, self.trainer = cfg, agent, optimizer, trainer
-        self.curve = LearningCurve(self.dir / "curve.csv", window=cfg.curve_window, action_repeat=action_repeat)
+        self.curve = LearningCurve(self.dir / CURVE_FILE, window=cfg.curve_window, action_repeat=action_repeat)
         self.agent_steps = 0
         self.updates = 0
         self.episodes = 0
