@@ -27,6 +27,7 @@ from navrl.objectives import make_loss
 from navrl.train import TrainConfig, compose
 from navrl.train.batched import make_collector
 from navrl.train.checkpoint import checkpoint_path, load_checkpoint
+from navrl.train.config import CONFIG_FILE
 from navrl.train.run import build_agent
 
 RL_TERMS = ("loss_objective", "loss_critic", "loss_entropy")
@@ -62,7 +63,7 @@ def main() -> None:
         overrides = [f"maze={args.maze}"] * bool(args.maze) + [f"agent={args.agent}"] * bool(args.agent)
         cfg = compose([*overrides, "progress=false"])
     else:
-        cfg = TrainConfig.from_dict(json.loads((Path(args.run_dir) / "train_config.json").read_text()))
+        cfg = TrainConfig.from_dict(json.loads((Path(args.run_dir) / CONFIG_FILE).read_text()))
     cfg.num_workers = 1
     agent, _ = build_agent(cfg)
     if args.run_dir != "init":

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from navrl.cli.eval import main
+from navrl.cli.eval import main, summary_line
 
 
 @pytest.fixture
@@ -103,3 +103,14 @@ def test_conf_eval_yaml_holds_exactly_the_evalconfig_defaults() -> None:
             assert all(v is None for v in value.values())  # declared so that plain overrides work
         else:
             assert value == fields[name].default, name
+
+
+@pytest.mark.parametrize("later", [None, 0.25])
+def test_the_summary_line_names_the_arm_choice_only_where_there_is_one(later) -> None:
+    result = {"score": 80.0, "goals": 100, "episodes": 100, "latency_first_s": 7.0, "latency_later_s": 6.8,
+              "arm_choice_first": 0.3 if later else None, "arm_choice_later": later,
+              "position_accuracy": 0.8, "position_chance": 0.05, "loop_closure_f1": None, "depth_accuracy": 0.79}
+    line = summary_line(result)
+    assert ("goal's arm first 30% : 25%" in line) == (later is not None)
+    assert "latency 1:>1 7 s : 6.8 s" in line
+    assert line.startswith("score 80 (n/a of scripted n/a, random n/a)")  # no references measured

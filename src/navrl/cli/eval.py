@@ -25,13 +25,16 @@ def summary_line(result: dict) -> str:
         return "n/a" if x is None else format(x, spec)
 
     pct = result.get("score_pct_scripted")
-    return (f"score {fmt(result['score'])} ({fmt(pct, '.0f')}% of scripted {fmt(result.get('score_scripted'))}, "
+    return (f"score {fmt(result['score'])} ({'n/a' if pct is None else format(pct, '.0f') + '%'} of scripted "
+            f"{fmt(result.get('score_scripted'))}, "
             f"random {fmt(result.get('score_random'))}"
             + (f"; {fmt(result.get('score_pct_human'), '.0f')}% of human {fmt(result.get('score_human'))}"
                if result.get("score_human") is not None else "")
             + f"), goals {result['goals']}/{result['episodes']}, "
             f"latency 1:>1 {fmt(result['latency_first_s'])} s : {fmt(result['latency_later_s'])} s, "
-            f"position acc {fmt(result['position_accuracy'])} (chance {fmt(result['position_chance'])}), "
+            + (f"goal's arm first {fmt(result['arm_choice_first'], '.0%')} : "
+               f"{fmt(result['arm_choice_later'], '.0%')}, " if result.get("arm_choice_later") is not None else "")
+            + f"position acc {fmt(result['position_accuracy'])} (chance {fmt(result['position_chance'])}), "
             f"loop-closure F1 {fmt(result['loop_closure_f1'])}, depth acc {fmt(result['depth_accuracy'])}")
 
 

@@ -27,6 +27,7 @@ from torchrl.envs import TransformedEnv
 import navrl
 from navrl.envs.layout import Layout
 from navrl.envs.maze_env import MazeEnv
+from navrl.evaluate.arms import arm_choice
 from navrl.evaluate.config import EvalConfig, EvalError, PolicyMode, PositionLabels
 from navrl.evaluate.depth import depth_scores
 from navrl.evaluate.episodes import ENV_HZ, AgentActor, Episode, episode_seeds, record_episode
@@ -37,11 +38,9 @@ from navrl.models import Agent, make_agent
 from navrl.models.agents import agent_config
 from navrl.train.atomic import RunDirError, atomic_write_text
 from navrl.train.checkpoint import CheckpointError, checkpoint_path, load_checkpoint
-from navrl.train.config import AgentSpec, MazeSpec
+from navrl.train.config import CONFIG_FILE, AgentSpec, MazeSpec
 
 log = logging.getLogger(__name__)
-
-TRAIN_CONFIG = "train_config.json"
 
 
 # ----------------------------------------------------------------- loading
@@ -53,11 +52,11 @@ def load_run_spec(run_dir: Path) -> tuple[MazeSpec, AgentSpec]:
     """
     if not run_dir.is_dir():
         raise EvalError(f"run_dir {str(run_dir)!r} is not a directory; pass the directory navrl-train wrote "
-                        f"(it holds {TRAIN_CONFIG} and checkpoints/last.pt)")
-    path = run_dir / TRAIN_CONFIG
+                        f"(it holds {CONFIG_FILE} and checkpoints/last.pt)")
+    path = run_dir / CONFIG_FILE
     if not path.is_file():
         raise EvalError(f"{path} is missing: {run_dir} is not a navrl-train run directory; pass one "
-                        f"({TRAIN_CONFIG}, checkpoints/last.pt)")
+                        f"({CONFIG_FILE}, checkpoints/last.pt)")
     try:
         values = json.loads(path.read_text())
         maze, agent = MazeSpec(**values["maze"]), AgentSpec(**values["agent"])
@@ -270,13 +269,14 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
 
 def measure(cfg: EvalConfig, agent: Agent, episodes: list[Episode], train_idx: list[int], test_idx: list[int],
             layout: Layout, laps: Laps) -> tuple[dict[str, Any], PositionDecoder | None]:
-    """Score, goals, latency, position decoding, loop closure and depth of the recorded ``episodes``.
+    """Score, goals, latency, arm choice, position decoding, loop closure and depth of the recorded ``episodes``.
 
     Returns:
         the metrics, and the fitted position decoder (None when it could not be fit).
     """
     result: dict[str, Any] = {"agent_steps_per_episode": float(np.mean([len(e) for e in episodes])),
-                              **episodes_summary(episodes), "per_episode": per_episode(episodes)}
+                              **episodes_summary(episodes), **arm_choice(layout, episodes),
+                              "per_episode": per_episode(episodes)}
     g_rows, g_cols = layout.position_grid
     n_classes = {"grid": g_rows * g_cols, "squares": layout.shape[0] * layout.shape[1]}
     decoded, decoder = position_decoding(episodes, train_idx, test_idx, cfg.position_labels,

@@ -28,11 +28,11 @@ from typing import Any, Literal
 import numpy as np
 
 from navrl.report.names import agent_label
+from navrl.train.config import CONFIG_FILE
 from navrl.train.curve import CURVE_COLUMNS, CURVE_FILE, SUMMARY_FILE, CurvePoint, LearningCurve
 
 logger = logging.getLogger(__name__)
 
-CONFIG_FILE = "train_config.json"
 FAILED_FILE = "failed.json"
 EVAL_FILE = "eval.json"
 #: Any of these makes a directory a run directory (a trial that crashed early has only failed.json).

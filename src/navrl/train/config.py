@@ -21,6 +21,10 @@ import torch
 TrainerName = Literal["batched", "a3c"]
 
 
+#: The file a run directory stores its :class:`TrainConfig` in (``to_dict``, as JSON).
+CONFIG_FILE = "train_config.json"
+
+
 @dataclass
 class MazeSpec:
     """The env: a registered maze name (or layout path) and ``make_env`` overrides.

@@ -38,7 +38,7 @@ from navrl.train.checkpoint import (
     set_rng_state,
     with_defaults,
 )
-from navrl.train.config import TrainConfig
+from navrl.train.config import CONFIG_FILE, TrainConfig
 from navrl.train.curve import CURVE_FILE, LearningCurve, summary_path, write_summary
 from navrl.train.curve_plot import plot_curve
 from navrl.train.guard import NonFiniteGuard
@@ -143,7 +143,7 @@ class Run:
         self._last_checkpoint = 0
         self.resumed = self._maybe_resume()
         # Written before any worker starts: an unwritable run directory fails here, with the fix.
-        atomic_write_text(self.dir / "train_config.json", json.dumps(cfg.to_dict(), indent=2, default=str) + "\n")
+        atomic_write_text(self.dir / CONFIG_FILE, json.dumps(cfg.to_dict(), indent=2, default=str) + "\n")
         self.curve.start()
         self.last_return: float | None = None  # of the last finished episode, for the progress bar
         self.logger = self._make_logger()

@@ -21,6 +21,14 @@ compare: >-
 seeds: [0]
 budget: 2000000 agent steps
 verdict: >-
-  Running: cut at 708k agent steps by the session's end (19, 30, 27, 41, 38, 55, 59 per 100k, as
-  i_maze-best's seed 0 on the map without the two panels: 21, 27, 32, 49, 65, 71, 61), its checkpoint
-  carried in git: the command resumes it.
+  No: the two panels did not bring a return from memory within 2M agent steps. AUC 64.7, final 86.9
+  (i_maze-best's seed 0 on the map without them: 54.8, 91.9), and the curve did not fall (19 to 85 per
+  100k agent steps, level at 77-85 from 1.1M). navrl-eval episodes=100 (nav_a3c_d2-seed0/eval.json):
+  goals 100/100, score 84.1 (random 7.96, scripted 273.4 on this map), latency 7.09 s to the first
+  goal and 6.82 s to later ones (paper 8.8 s : 2.5 s), position accuracy 81.0 %. On the first 40 test
+  episodes the goal's arm is the first arm entered in 29 % of the episodes' first segments and 23 % of
+  the 326 segments after a goal, each goal arm weighing the same (side: 53 % and 45 %; navrl-eval
+  episodes=40 out=/tmp/arms2/cues save_steps=true references=false, arm_choice_* in its eval.json): a
+  search in an order of its own, at chance for four arms, as i_maze-best's seed 0 (27 % : 23 %), and
+  the t-SNE of its top LSTM's cells does not group by goal (eval/tsne.png). The map stays a test;
+  i_maze is unchanged.
