@@ -65,10 +65,12 @@ def first_arms(episode: Episode, corridor: int, n_cols: int) -> list[tuple[bool,
 def arm_choice(layout: Layout, episodes: Sequence[Episode]) -> dict:
     """The shares above, their segment counts, and ``arm_choice_reason`` (None where they apply)."""
     corridor = corridor_row(layout)
-    if corridor is None or any(e.goal_cell < 0 for e in episodes):
-        return {**dict.fromkeys(KEYS), "arm_choice_first_n": 0, "arm_choice_later_n": 0,
-                "arm_choice_reason": f"maze {layout.name!r} is not I-maze-shaped: its spawns do not all lie on "
-                                     "one corridor row with every goal candidate off it"}
+    reason = (f"maze {layout.name!r} is not I-maze-shaped: its spawns do not all lie on one corridor row "
+              "with every goal candidate off it" if corridor is None
+              else "an episode has no goal to choose an arm for" if any(e.goal_cell < 0 for e in episodes)
+              else None)
+    if reason is not None:
+        return {**dict.fromkeys(KEYS), "arm_choice_first_n": 0, "arm_choice_later_n": 0, "arm_choice_reason": reason}
     n_cols = layout.shape[1]
     # hits[when][goal arm]: per segment, (entered the goal's arm first, turned to its side first)
     hits: dict[str, dict[tuple[bool, bool], list[tuple[bool, bool]]]] = {"first": {}, "later": {}}

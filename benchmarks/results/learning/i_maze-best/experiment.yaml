@@ -21,13 +21,16 @@ command: >-
 seeds: [0, 1]
 budget: 2000000 agent steps
 verdict: >-
-  Running; seed 0 done for all three. AUC Nav A3C+D2 54.8 > FF A3C* 38.6 > Nav A3C* 35.6 (finals 91.9,
-  82.6, 36.1; random 8.85, scripted 277.3), so FF A3C* and Nav A3C* swap places against the paper's
-  order on this seed. Nav A3C+D2 falls from 71 to 37 per 100k agent steps at 0.7M and climbs back to
-  60-75 over 1.1-2M; FF A3C* climbs all run (79 over its last 100k); Nav A3C* holds 40-58 from 1.1M.
-  navrl-eval episodes=100 of Nav A3C+D2 seed 0 (nav_a3c_d2-seed0/eval.json): goals 100/100, score
-  71.5, latency 7.75 s to the first goal and 8.01 s to later ones (paper 8.8 s : 2.5 s): it searches
-  the arms after each respawn (eval/trajectories.png), as at the defaults (i_maze-dmlab); position
-  accuracy 86.4 % (paper 62.3). Nav A3C+D2 seed 1 was stopped at 311k agent steps to test a map whose
-  corridor ends can be told apart (i_maze_cues-s1), its checkpoint carried in git: the command resumes
-  it; FF A3C* and Nav A3C* seed 1 are still to run.
+  Running; Nav A3C+D2 done on both seeds, FF A3C* and Nav A3C* on seed 0. Nav A3C+D2: AUC 54.8 and
+  62.2 (mean 58.5; finals 91.9 and 102.3; random 8.85, scripted 277.3). Seed 0: FF A3C* 38.6 > Nav
+  A3C* 35.6 (finals 82.6, 36.1), so the two baselines swap places against the paper's order on this
+  seed. Nav A3C+D2 seed 0 falls from 71 to 37 per 100k agent steps at 0.7M and climbs back to 60-75
+  over 1.1-2M; seed 1 climbs with dips (41 at 0.7M, 51 at 1.1M) to 83-91 over 1.3-2M. FF A3C* seed 0
+  climbs all run (79 over its last 100k); Nav A3C* seed 0 holds 40-58 from 1.1M. navrl-eval
+  episodes=100 of Nav A3C+D2 (nav_a3c_d2-seed*/eval.json; the random and scripted references there,
+  7.96 and 273.4, are measured on the test seeds): seed 1, the higher AUC, goals 100/100, score 92.0,
+  latency 6.69 s to the first goal and 6.24 s to later ones (paper 8.8 s : 2.5 s), position accuracy
+  74.1 % (paper 62.3), the goal's arm entered first in 22 % of the first segments and 22 % of the
+  segments after a goal (chance 25 %); seed 0 goals 100/100, score 71.5, latency 7.75 s : 8.01 s,
+  position accuracy 86.4 %. Both search the arms after each respawn (eval/trajectories.png) rather
+  than return from memory. FF A3C* seed 1 runs next, then Nav A3C* seed 1.
