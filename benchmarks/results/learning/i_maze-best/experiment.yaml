@@ -21,16 +21,18 @@ command: >-
 seeds: [0, 1]
 budget: 2000000 agent steps
 verdict: >-
-  Running; Nav A3C+D2 done on both seeds, FF A3C* and Nav A3C* on seed 0. Nav A3C+D2: AUC 54.8 and
-  62.2 (mean 58.5; finals 91.9 and 102.3; random 8.85, scripted 277.3). Seed 0: FF A3C* 38.6 > Nav
-  A3C* 35.6 (finals 82.6, 36.1), so the two baselines swap places against the paper's order on this
-  seed. Nav A3C+D2 seed 0 falls from 71 to 37 per 100k agent steps at 0.7M and climbs back to 60-75
-  over 1.1-2M; seed 1 climbs with dips (41 at 0.7M, 51 at 1.1M) to 83-91 over 1.3-2M. FF A3C* seed 0
-  climbs all run (79 over its last 100k); Nav A3C* seed 0 holds 40-58 from 1.1M. navrl-eval
-  episodes=100 of Nav A3C+D2 (nav_a3c_d2-seed*/eval.json; the random and scripted references there,
-  7.96 and 273.4, are measured on the test seeds): seed 1, the higher AUC, goals 100/100, score 92.0,
-  latency 6.69 s to the first goal and 6.24 s to later ones (paper 8.8 s : 2.5 s), position accuracy
-  74.1 % (paper 62.3), the goal's arm entered first in 22 % of the first segments and 22 % of the
-  segments after a goal (chance 25 %); seed 0 goals 100/100, score 71.5, latency 7.75 s : 8.01 s,
-  position accuracy 86.4 %. Both search the arms after each respawn (eval/trajectories.png) rather
-  than return from memory. FF A3C* seed 1 runs next, then Nav A3C* seed 1.
+  Running; Nav A3C+D2 and FF A3C* done on both seeds, Nav A3C* on seed 0. Nav A3C+D2: AUC 54.8 and
+  62.2 (mean 58.5; finals 91.9 and 102.3; random 8.85, scripted 277.3). FF A3C*: 38.6 and 33.5 (mean
+  36.0; finals 82.6 and 81.5), above Nav A3C*'s one seed (35.6) by 0.4, less than the seeds' spread.
+  Seed 0: FF A3C* 38.6 > Nav A3C* 35.6 (finals 82.6, 36.1), so the two baselines swap places against
+  the paper's order on this seed. Nav A3C+D2 seed 0 falls from 71 to 37 per 100k agent steps at 0.7M
+  and climbs back to 60-75 over 1.1-2M; seed 1 climbs with dips (41 at 0.7M, 51 at 1.1M) to 83-91 over
+  1.3-2M. FF A3C* seed 0 climbs all run (79 over its last 100k); Nav A3C* seed 0 holds 40-58 from
+  1.1M. navrl-eval episodes=100 of Nav A3C+D2 (nav_a3c_d2-seed*/eval.json; the random and scripted
+  references there, 7.96 and 273.4, are measured on the test seeds): seed 1, the higher AUC, goals
+  100/100, score 92.0, latency 6.69 s to the first goal and 6.24 s to later ones (paper 8.8 s : 2.5
+  s), position accuracy 74.1 % (paper 62.3), the goal's arm entered first in 22 % of the first
+  segments and 22 % of the segments after a goal (chance 25 %); seed 0 goals 100/100, score 71.5,
+  latency 7.75 s : 8.01 s, position accuracy 86.4 %. Both search the arms after each respawn
+  (eval/trajectories.png) rather than return from memory. FF A3C* seed 1 climbs all run as seed 0 did
+  (58 over its last 100k). Nav A3C* seed 1 runs next; it decides the order of the two baselines.
