@@ -92,3 +92,10 @@ def test_each_goal_arm_weighs_the_same_so_a_fixed_first_arm_scores_a_quarter(i_m
     assert out["arm_choice_later"] == pytest.approx(0.25) and out["arm_choice_first"] == pytest.approx(0.25)
     assert out["side_choice_later"] == pytest.approx(0.5)
     assert out["arm_choice_later_n"] == 6
+
+
+def test_an_episode_without_a_goal_cell_says_so(i_maze_layout, episode_factory) -> None:
+    episode = episode_factory(i_maze_layout, _to_nw_directly(i_maze_layout), goal_square=NW_GOAL)
+    episode.goal_cell = -1
+    out = arm_choice(i_maze_layout, [episode])
+    assert out["arm_choice_first"] is None and out["arm_choice_reason"] == "an episode has no goal to choose an arm for"
