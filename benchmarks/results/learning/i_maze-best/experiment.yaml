@@ -35,4 +35,6 @@ verdict: >-
   segments and 22 % of the segments after a goal (chance 25 %); seed 0 goals 100/100, score 71.5,
   latency 7.75 s : 8.01 s, position accuracy 86.4 %. Both search the arms after each respawn
   (eval/trajectories.png) rather than return from memory. FF A3C* seed 1 climbs all run as seed 0 did
-  (58 over its last 100k). Nav A3C* seed 1 runs next; it decides the order of the two baselines.
+  (58 over its last 100k). Nav A3C* seed 1 was cut at 561k agent steps by the session's end (8-30 per
+  100k so far), its checkpoint carried in git: the command resumes it; it decides the order of the two
+  baselines.
