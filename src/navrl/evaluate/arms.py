@@ -54,11 +54,11 @@ def arm_of(row: int, col: int, corridor: int, n_cols: int) -> tuple[bool, bool]:
 def first_arms(episode: Episode, corridor: int, n_cols: int) -> list[tuple[bool, bool] | None]:
     """Per segment of ``episode``, the arm of the first square it reaches off the corridor row (None: never)."""
     rows, cols = np.divmod(episode.cells, n_cols)
-    segments = episode.segments
+    starts = np.flatnonzero(episode.respawned)[1:]  # step 0 starts the first segment
     out: list[tuple[bool, bool] | None] = []
-    for k in range(int(segments.max()) + 1 if len(segments) else 0):
-        off = np.flatnonzero((segments == k) & (rows != corridor))
-        out.append(arm_of(int(rows[off[0]]), int(cols[off[0]]), corridor, n_cols) if off.size else None)
+    for seg_rows, seg_cols in zip(np.split(rows, starts), np.split(cols, starts)):
+        off = np.flatnonzero(seg_rows != corridor)
+        out.append(arm_of(int(seg_rows[off[0]]), int(seg_cols[off[0]]), corridor, n_cols) if off.size else None)
     return out
 
 

@@ -39,6 +39,7 @@ def summary_path(run_dir: str | Path) -> Path:
     """``<run_dir>/summary.json``, written when a run finishes."""
     return Path(run_dir) / SUMMARY_FILE
 
+
 logger = logging.getLogger(__name__)
 
 #: The paper's window: 5e4 env steps, i.e. 12,500 agent steps at action repeat 4.
