@@ -146,7 +146,8 @@ def build(mazes: dict[str, dict[Path, dict]], *, figures: Path | None = None) ->
         f"the top 5 of 64 hyperparameter samples, up to {BUDGET_STEPS / 1e6:.0f}M agent steps. AUC and "
         "Score are over each run's whole learning curve (docs/training.md, \"Learning curve and AUC\"), so "
         "they compare with the paper's only in kind. The test columns are the highest-AUC run's "
-        "`navrl-eval episodes=100`; a dash is a value not measured yet.",
+        "`navrl-eval episodes=100` (the next run's where the best has none, as a note under Table 1 "
+        "says); a dash is a value not measured yet.",
         "",
         "## Protocol",
         "",

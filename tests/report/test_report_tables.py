@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from navrl.report import group_runs, load_runs
+from navrl.report.beside import table1_beside_markdown
 from navrl.report.names import agent_label, paper_name
 from navrl.report.tables import run_rows, table1_markdown, table1_rows, table2_markdown, table2_rows
 
@@ -90,3 +91,26 @@ def test_run_table_ranks_runs_and_shows_only_the_agents_weights(groups) -> None:
     assert (d2[0]["beta_d1"], d2[0]["beta_d2"], d2[0]["beta_l"]) == (None, 1.0, None)
     star = next(r for r in rows if r["agent"] == "nav_a3c*")
     assert star["reward_clip"] is True and star["beta_d2"] is None and star["lr"] == 2e-4
+
+
+def test_test_columns_fall_back_to_the_best_evaluated_run_and_say_so(tmp_path, make_run) -> None:
+    # the best run's checkpoint is gone (not kept in git): the second has the evaluation
+    make_run(tmp_path / "ff" / "seed0", agent="ff_a3c", maze="i_maze", reward_clip=True, auc=38.6)
+    make_run(tmp_path / "ff" / "seed1", agent="ff_a3c", maze="i_maze", reward_clip=True, auc=33.5, evaluation=EVAL)
+    make_run(tmp_path / "ff" / "seed2", agent="ff_a3c", maze="i_maze", reward_clip=True, auc=30.0,
+             evaluation={"score": 1.0})
+    (group,) = group_runs(load_runs([tmp_path]))
+    assert group.best.path.name == "seed0" and group.evaluated.path.name == "seed1"
+    (row,) = table1_rows([group])
+    assert row["best_run"].endswith("seed0") and row["eval_run"].endswith("seed1") and row["eval_rank"] == 2
+    assert row["eval_score"] == 122.0 and row["eval_goals"] == 97
+    note = ("- I-Maze, FF A3C*: the test columns are of `seed1`, rank 2 of 3 by AUC; "
+            "the runs above it have no `eval.json`.")
+    assert table1_beside_markdown([row]).splitlines()[-1] == note
+    assert table1_markdown([row]).splitlines()[-1] == note.replace("I-Maze", "i_maze")
+
+
+def test_no_note_when_the_best_run_is_the_evaluated_one(groups) -> None:
+    rows = table1_rows(groups)
+    assert [r["eval_rank"] for r in rows] == [None, None, 1]
+    assert table1_markdown(rows).splitlines()[-1].startswith("|  | Nav A3C+D2 | 6 |")

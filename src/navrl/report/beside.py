@@ -12,7 +12,7 @@ from typing import Any
 
 from navrl.report.names import paper_name
 from navrl.report.paper import MAZES, TABLE1, paper_auc
-from navrl.report.tables import auc_cells, fmt, goals_cell, latency_cell, markdown_table
+from navrl.report.tables import auc_cells, eval_rank_notes, fmt, goals_cell, latency_cell, markdown_table
 
 
 def maze_name(maze: str) -> str:
@@ -35,7 +35,8 @@ def table1_beside_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
 
     AUC and Score are the means over the row's ranked runs (``rows`` from
     ``table1_rows`` with ``k`` at least the number of runs) and the paper's over its
-    top 5; the test columns are the highest-AUC run's ``eval.json`` against the
+    top 5; the test columns are the highest-AUC run's ``eval.json`` (the next
+    run's when the best has none, as a note under the table says) against the
     paper's best agent over 100 episodes. Nav A3C* has no row in the paper's Table 1:
     its AUC comes from Table 2.
     """
@@ -57,7 +58,7 @@ def table1_beside_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
             fmt(r["eval_score_pct_scripted"], 0),
         ])
         last = r["maze"]
-    return markdown_table(header, body)
+    return markdown_table(header, body) + eval_rank_notes(rows, name=maze_name)
 
 
 def table2_beside_markdown(agents: Sequence[str], rows: Sequence[Mapping[str, Any]]) -> str:

@@ -56,8 +56,18 @@ class Group:
 
     @property
     def best(self) -> RunRecord | None:
-        """The run with the highest AUC: the one whose evaluation Table 1 shows."""
+        """The run with the highest AUC: the one the paper evaluates."""
         return self.ranked[0] if self.ranked else None
+
+    @property
+    def evaluated(self) -> RunRecord | None:
+        """The highest-AUC run with an ``eval.json``: the one whose evaluation Table 1 shows.
+
+        Usually :attr:`best`; a lower one when the best has no evaluation (a
+        finished run's checkpoint is not kept in git, so it cannot be evaluated on
+        another machine). ``None`` when no ranked run has one.
+        """
+        return next((r for r in self.ranked if r.evaluation is not None), None)
 
     def mean_auc(self, k: int = TOP_K) -> float:
         """Mean AUC of the top ``k``; nan without ranked runs."""

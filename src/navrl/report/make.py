@@ -5,7 +5,7 @@ Writes into ``out``:
 - ``curves_<maze>.png|svg``: top-k learning curves per agent (Figure 3 style);
 - ``auc_sorted_<maze>.png|svg``: the sorted AUC of every replica per agent;
 - ``table1.md|csv``: Table 1's training columns (mean over the top k) and the
-  evaluation of each group's highest-AUC run;
+  evaluation of each group's highest-AUC run with an ``eval.json``;
 - ``table2.md|csv``: mean top-k AUC, maze x agent;
 - ``runs.csv``: every run with its hyperparameters, status, AUC, take-off step and rank;
 - ``paper.md``: Tables 1 and 2 again, the paper's value beside each of ours
@@ -100,9 +100,9 @@ def make_report(roots: Iterable[str | Path], out: str | Path, *, k: int = TOP_K,
     md1, md2 = table1_markdown(rows1, k=k), table2_markdown(agents, rows2)
     paper = "\n".join([
         "# Beside the paper\n",
-        f"Ours (mean of the top {k} runs by AUC; the test columns: the highest-AUC run's eval.json) and, in "
-        f"parentheses, the paper's (Mirowski et al., 2017: the top 5 of 64 samples, up to {BUDGET_STEPS / 1e6:.0f}M agent "
-        "steps).\n",
+        f"Ours (mean of the top {k} runs by AUC; the test columns: the highest-AUC run with an eval.json) and, "
+        "in parentheses, the paper's (Mirowski et al., 2017: the top 5 of 64 samples, up to "
+        f"{BUDGET_STEPS / 1e6:.0f}M agent steps).\n",
         "## Table 1\n", table1_beside_markdown(rows1),
         "## Table 2: AUC\n", table2_beside_markdown(agents, rows2)])
     for name, text in (("table1.md", md1), ("table2.md", md2), ("paper.md", paper)):

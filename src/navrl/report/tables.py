@@ -2,11 +2,13 @@
 
 Table 1 ("Comparison of four agent architectures"): per maze and agent, the mean
 over the top k runs of AUC, Score (the learning curve's final score) and % Human
-(where a human score for the maze is given), and for the highest-AUC run the
-columns of its ``eval.json`` (``navrl-eval``): Goals (episodes with at least one
+(where a human score for the maze is given), and for the highest-AUC run with an
+``eval.json`` (``navrl-eval``) its columns: Goals (episodes with at least one
 goal, of N), Position Acc, Latency 1:>1 and Score, plus that score as % of the
-scripted controller's when ``eval.json`` holds it. A missing ``eval.json`` or
-value is shown as an em dash. Table 2: mean top-k AUC, maze x agent.
+scripted controller's when ``eval.json`` holds it; ``eval_rank`` says where that
+run ranks by AUC (1: the best, as in the paper) and :func:`eval_rank_notes` says
+so in words when it is not the best. A missing ``eval.json`` or value is shown as
+an em dash. Table 2: mean top-k AUC, maze x agent.
 
 Each table is a list of rows (dicts keyed by column name): :func:`to_markdown`
 and :func:`write_csv` print them. CSV holds the numbers as they are, Markdown
@@ -17,7 +19,7 @@ from __future__ import annotations
 
 import csv
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -31,8 +33,8 @@ MISSING = "—"
 HEAD_WEIGHTS = {"depth_d1": "beta_d1", "depth_d2": "beta_d2", "loop_closure": "beta_l",
                 "reward_prediction": "beta_r"}
 
-TABLE1_COLUMNS = ("maze", "agent", "agent_name", "runs", "auc", "score", "pct_human", "best_run",
-                  "eval_goals", "eval_episodes", "eval_position_accuracy", "eval_latency_first_s",
+TABLE1_COLUMNS = ("maze", "agent", "agent_name", "runs", "auc", "score", "pct_human", "best_run", "eval_run",
+                  "eval_rank", "eval_goals", "eval_episodes", "eval_position_accuracy", "eval_latency_first_s",
                   "eval_latency_later_s", "eval_score", "eval_score_pct_scripted", "eval_score_pct_human",
                   "eval_loop_closure_f1")
 RUN_COLUMNS = ("maze", "agent", "rank", "status", "auc", "final_score", "takeoff_steps", "agent_steps", "trainer",
@@ -69,7 +71,7 @@ def eval_columns(evaluation: Mapping[str, Any] | None) -> dict[str, Any]:
 
 def table1_rows(groups: Sequence[Group], *, k: int = TOP_K,
                 human: Mapping[str, float] | None = None) -> list[dict[str, Any]]:
-    """One row per group: mean top-``k`` AUC and score, % Human, and the best run's evaluation.
+    """One row per group: mean top-``k`` AUC and score, % Human, and the best evaluated run's evaluation.
 
     Args:
         groups: from :func:`navrl.report.groups.group_runs`.
@@ -80,15 +82,28 @@ def table1_rows(groups: Sequence[Group], *, k: int = TOP_K,
     for g in groups:
         score = _num(g.mean_score(k))
         ref = _num((human or {}).get(g.maze))
-        best = g.best
+        best, tested = g.best, g.evaluated
         rows.append({
             "maze": g.maze, "agent": g.agent, "agent_name": paper_name(g.agent), "runs": len(g.ranked),
             "auc": _num(g.mean_auc(k)), "score": score,
             "pct_human": 100.0 * score / ref if score is not None and ref else None,
             "best_run": str(best.path) if best else None,
-            **eval_columns(best.evaluation if best else None),
+            "eval_run": str(tested.path) if tested else None,
+            "eval_rank": g.ranked.index(tested) + 1 if tested else None,
+            **eval_columns(tested.evaluation if tested else None),
         })
     return rows
+
+
+def eval_rank_notes(rows: Sequence[Mapping[str, Any]], *, name: Callable[[str], str] = str) -> str:
+    """Markdown under Table 1: one item per row whose evaluated run is not its highest-AUC run, else ``""``.
+
+    ``name`` prints a maze (``maze_name`` for the paper's names).
+    """
+    notes = [f"- {name(r['maze'])}, {r['agent_name']}: the test columns are of `{Path(r['eval_run']).name}`, "
+             f"rank {r['eval_rank']} of {r['runs']} by AUC; the runs above it have no `eval.json`.\n"
+             for r in rows if r.get("eval_rank") not in (None, 1)]
+    return "\n" + "".join(notes) if notes else ""
 
 
 def table2_rows(groups: Sequence[Group], *, k: int = TOP_K) -> tuple[list[str], list[dict[str, Any]]]:
@@ -184,7 +199,7 @@ def latency_cell(row: Mapping[str, Any]) -> str:
 
 
 def table1_markdown(rows: Sequence[Mapping[str, Any]], *, k: int = TOP_K) -> str:
-    """Table 1 in the paper's columns: mean over the top k, then the highest-AUC run's evaluation."""
+    """Table 1 in the paper's columns: mean over the top k, then the highest-AUC evaluated run's evaluation."""
     header = ["Maze", "Agent", "Runs", f"AUC (top {k})", f"Score (top {k})", "% Human",
               "Goals", "Position Acc", "Latency 1:>1", "Score (eval)", "% Scripted"]
     body, last_maze = [], None
@@ -197,7 +212,7 @@ def table1_markdown(rows: Sequence[Mapping[str, Any]], *, k: int = TOP_K) -> str
             fmt(r["eval_score"]), fmt(r["eval_score_pct_scripted"], 0),
         ])
         last_maze = r["maze"]
-    return markdown_table(header, body)
+    return markdown_table(header, body) + eval_rank_notes(rows)
 
 
 def table2_markdown(agents: Sequence[str], rows: Sequence[Mapping[str, Any]]) -> str:
