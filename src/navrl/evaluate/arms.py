@@ -65,10 +65,12 @@ def first_arms(episode: Episode, corridor: int, n_cols: int) -> list[tuple[bool,
 def arm_choice(layout: Layout, episodes: Sequence[Episode]) -> dict:
     """The shares above, their segment counts, and ``arm_choice_reason`` (None where they apply)."""
     corridor = corridor_row(layout)
-    reason = (f"maze {layout.name!r} is not I-maze-shaped: its spawns do not all lie on one corridor row "
-              "with every goal candidate off it" if corridor is None
-              else "an episode has no goal to choose an arm for" if any(e.goal_cell < 0 for e in episodes)
-              else None)
+    reason = None
+    if corridor is None:
+        reason = (f"maze {layout.name!r} is not I-maze-shaped: its spawns do not all lie on one corridor row "
+                  "with every goal candidate off it")
+    elif any(e.goal_cell < 0 for e in episodes):
+        reason = "an episode has no goal to choose an arm for"
     if reason is not None:
         return {**dict.fromkeys(KEYS), "arm_choice_first_n": 0, "arm_choice_later_n": 0, "arm_choice_reason": reason}
     n_cols = layout.shape[1]
