@@ -99,6 +99,12 @@ def _protocol(mazes: dict[str, dict[Path, dict]]) -> str:
                            "Scripted", "Results"], rows)
 
 
+def _seeds(groups) -> str:
+    """``1 seed``, ``2 seeds`` or, where the agents of a maze ran different numbers, ``2-3 seeds``."""
+    low, high = min(len(g.ranked) for g in groups), max(len(g.ranked) for g in groups)
+    return f"{low} seed" if high == 1 else f"{low} seeds" if low == high else f"{low}-{high} seeds"
+
+
 def _readme_table(mazes: dict[str, dict[Path, dict]], groups, k: int) -> str:
     rows = []
     for maze, results in mazes.items():
@@ -114,8 +120,7 @@ def _readme_table(mazes: dict[str, dict[Path, dict]], groups, k: int) -> str:
         rows.append([maze_name(maze), aucs,
                      cell(f"{final:.1f}", None if paper is None else f"{paper.score:.0f}"),
                      f"{100 * final / scripted:.0f} %",
-                     f"{len(best.ranked)} seed{'s' if len(best.ranked) > 1 else ''} x "
-                     f"{max(d['steps'] for d in data) / 1e6:g}M agent steps"])
+                     f"{_seeds(mine)} x {max(d['steps'] for d in data) / 1e6:g}M agent steps"])
     return markdown_table(["Maze", "Mean AUC per agent (paper's)", "First agent's final score (paper's)",
                            "% of scripted", "Budget"], rows)
 
