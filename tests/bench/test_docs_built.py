@@ -102,3 +102,14 @@ def test_the_configuration_column_names_each_agents_own_overrides(results_doc_sc
                             ("ff_a3c*", "trainer.lr=2e-4"))]
     assert results_doc_script._configuration(shared) == (
         "`trainer=batched`; FF A3C*: `trainer.lr=2e-4`; Nav A3C* and Nav A3C+D2: `trainer.lr=2.4e-4`")
+
+
+def test_the_budget_counts_seeds_per_agent_and_names_a_range_where_they_differ(
+        results_doc_script: ModuleType) -> None:
+    class Group:  # the one field _seeds reads: the group's runs, best first
+        def __init__(self, runs: int) -> None:
+            self.ranked = [None] * runs
+
+    assert results_doc_script._seeds([Group(1)]) == "1 seed"
+    assert results_doc_script._seeds([Group(2), Group(2)]) == "2 seeds"
+    assert results_doc_script._seeds([Group(3), Group(2), Group(3)]) == "2-3 seeds"
