@@ -2,6 +2,6 @@
 # (python benchmarks/results_doc.py). Every directory: one configuration, on DeepMind Lab's scale.
 # The paper's mazes first, in its tables' order, then ours.
 i_maze: [i_maze-best]
-static_small: [static_small-dmlab]
+static_small: [static_small-dmlab, static_small-clip-dmlab]
 tiny: [tiny-dmlab]
 hidden_goal: [hidden_goal-dmlab, hidden_goal-clip-dmlab]

@@ -16,4 +16,13 @@ command: >-
 seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
-  Not started: FF A3C* seed 0 first, after the I-maze's seeds 2 (i_maze-best).
+  Running: FF A3C* seed 1 (then Nav A3C* seeds 0 and 1). FF A3C* seed 0: AUC 23.4 (Nav A3C+D2 30.5
+  and 29.8 in static_small-dmlab; paper FF A3C* 41.3), final 76.9 (paper 79; random 3.69, scripted
+  143.9); 3.2, 6.0, 10.7, 15.8, 37.8 and 66.0 per episode over the six half-millions, five times
+  random first at 1.59M agent steps and half of the scripted score at 2.50M (Nav A3C+D2 seed 0: 0.84M
+  and 2.43M), the entropy from 2.0 to 0.9 and the explained variance from 0.2 to 0.8 over the run.
+  navrl-eval episodes=100 (ff_a3c-clip-seed0/eval.json; the references of static_small-dmlab's
+  test, random 3.63, scripted 144.9): goals 100/100, score 77.8 (paper 84), latency 9.68 s to the
+  first goal and 7.49 s to later ones (paper 8.8 s : 8.7 s; Nav A3C+D2 seed 0 here 5.0 s : 4.8 s),
+  position accuracy 87.4 % (paper 64.3). FF A3C* seed 1 was stopped at its start to test seed 0 and
+  resumed from its checkpoint.
