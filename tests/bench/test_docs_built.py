@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from types import ModuleType
+from types import ModuleType, SimpleNamespace
 
 import pytest
 
@@ -106,10 +106,9 @@ def test_the_configuration_column_names_each_agents_own_overrides(results_doc_sc
 
 def test_the_budget_counts_seeds_per_agent_and_names_a_range_where_they_differ(
         results_doc_script: ModuleType) -> None:
-    class Group:  # the one field _seeds reads: the group's runs, best first
-        def __init__(self, runs: int) -> None:
-            self.ranked = [None] * runs
+    def groups(*runs: int) -> list[SimpleNamespace]:  # the one field _seeds reads: a group's runs, best first
+        return [SimpleNamespace(ranked=[None] * n) for n in runs]
 
-    assert results_doc_script._seeds([Group(1)]) == "1 seed"
-    assert results_doc_script._seeds([Group(2), Group(2)]) == "2 seeds"
-    assert results_doc_script._seeds([Group(3), Group(2), Group(3)]) == "2-3 seeds"
+    assert results_doc_script._seeds(groups(1)) == "1 seed"
+    assert results_doc_script._seeds(groups(2, 2)) == "2 seeds"
+    assert results_doc_script._seeds(groups(3, 2, 3)) == "2-3 seeds"
