@@ -19,8 +19,8 @@ verdict: >-
   Running: Nav A3C* seeds 0 and 1 next. FF A3C* leads Nav A3C+D2 so far: mean AUC 42.9 (paper 41.3)
   against 30.2. FF A3C* seed 1: AUC 62.3, final 106.0; 4.2, 11.7, 48.6, 89.3, 99.3 and 107.5 per
   episode over the six half-millions, five times random at 0.84M and half scripted at 1.35M, no
-  collapse (Nav A3C+D2 seed 1 fell to random at 1.93M); untested, its checkpoint carried in git for
-  navrl-eval. FF A3C* seed 0: AUC 23.4 (Nav A3C+D2 30.5
+  collapse (Nav A3C+D2 seed 1 fell to random at 1.93M); tested (ff_a3c-clip-seed1/eval.json): goals
+  100/100, score 114.0, latency 6.56 s : 5.22 s, position accuracy 85.6 %. FF A3C* seed 0: AUC 23.4 (Nav A3C+D2 30.5
   and 29.8 in static_small-dmlab; paper FF A3C* 41.3), final 76.9 (paper 79; random 3.69, scripted
   143.9); 3.2, 6.0, 10.7, 15.8, 37.8 and 66.0 per episode over the six half-millions, five times
   random first at 1.59M agent steps and half of the scripted score at 2.50M (Nav A3C+D2 seed 0: 0.84M
