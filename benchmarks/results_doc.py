@@ -101,8 +101,9 @@ def _protocol(mazes: dict[str, dict[Path, dict]]) -> str:
 
 def _seeds(groups) -> str:
     """``1 seed``, ``2 seeds`` or, where the agents of a maze ran different numbers, ``2-3 seeds``."""
-    low, high = min(len(g.ranked) for g in groups), max(len(g.ranked) for g in groups)
-    return f"{low} seed" if high == 1 else f"{low} seeds" if low == high else f"{low}-{high} seeds"
+    counts = sorted({len(g.ranked) for g in groups})  # the ranked runs: those the means count
+    span = f"{counts[0]}" if len(counts) == 1 else f"{counts[0]}-{counts[-1]}"
+    return f"{span} seed{'s' if counts[-1] > 1 else ''}"
 
 
 def _readme_table(mazes: dict[str, dict[Path, dict]], groups, k: int) -> str:
