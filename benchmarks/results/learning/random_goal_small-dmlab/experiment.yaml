@@ -17,4 +17,4 @@ command: >-
 seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
-  Not started: after Static 1's baselines (static_small-clip-dmlab).
+  Not started: after the third seeds of Static 1's Nav A3C+D2 and FF A3C* (static_small-dmlab, static_small-clip-dmlab).

@@ -16,17 +16,25 @@ command: >-
 seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
-  Running: Nav A3C* seeds 0 and 1 next. FF A3C* leads Nav A3C+D2 so far: mean AUC 42.9 (paper 41.3)
-  against 30.2. FF A3C* seed 1: AUC 62.3, final 106.0; 4.2, 11.7, 48.6, 89.3, 99.3 and 107.5 per
-  episode over the six half-millions, five times random at 0.84M and half scripted at 1.35M, no
-  collapse (Nav A3C+D2 seed 1 fell to random at 1.93M); tested (ff_a3c-clip-seed1/eval.json): goals
-  100/100, score 114.0, latency 6.56 s : 5.22 s, position accuracy 85.6 %. FF A3C* seed 0: AUC 23.4 (Nav A3C+D2 30.5
-  and 29.8 in static_small-dmlab; paper FF A3C* 41.3), final 76.9 (paper 79; random 3.69, scripted
-  143.9); 3.2, 6.0, 10.7, 15.8, 37.8 and 66.0 per episode over the six half-millions, five times
-  random first at 1.59M agent steps and half of the scripted score at 2.50M (Nav A3C+D2 seed 0: 0.84M
-  and 2.43M), the entropy from 2.0 to 0.9 and the explained variance from 0.2 to 0.8 over the run.
-  navrl-eval episodes=100 (ff_a3c-clip-seed0/eval.json; the references of static_small-dmlab's
-  test, random 3.63, scripted 144.9): goals 100/100, score 77.8 (paper 84), latency 9.68 s to the
-  first goal and 7.49 s to later ones (paper 8.8 s : 8.7 s; Nav A3C+D2 seed 0 here 5.0 s : 4.8 s),
-  position accuracy 87.4 % (paper 64.3). FF A3C* seed 1 was stopped at its start to test seed 0 and
+  No, not over both: mean AUC FF A3C* 42.8 (paper 41.3) > Nav A3C+D2 30.2 (104.3) > Nav A3C* 9.4
+  (60.1), so Nav A3C+D2's ratio to Nav A3C* is 3.2 (paper 1.74) but FF A3C* leads, its two seeds
+  (23.4, 62.3) on either side of Nav A3C+D2's (30.5, 29.8): a third seed of each is next. Nav A3C*
+  seed 0: AUC 7.2, final 16.6, never five times random; 3.9, 6.4, 6.4, 7.6, 7.9 and 10.7 per
+  episode over the six half-millions, the entropy from 1.8 to 1.5 and the explained variance at
+  most 0.3 in any half-million (FF A3C*'s seeds 0.7 and 0.8 by their third); tested (nav_a3c-clip-seed0/eval.json):
+  goals 33/100, 0.42 goals and 5.0 of the 7 fruit per episode, score 10.4, latency 24.5 s : 13.3 s,
+  position accuracy 70.5 %: it covers the maze and eats the fruit but does not home on the goal,
+  which clipping makes worth one apple. Nav A3C* seed 1: AUC 11.7, final 21.8; 6.0, 6.4, 10.1,
+  11.6, 15.0 and 20.3, five times random first at 1.58M, the explained variance rising to 0.7 by
+  3M: still climbing; tested (nav_a3c-clip-seed1/eval.json): goals 89/100, 3.13 goals and 5.1 fruit
+  per episode, score 37.8, latency 17.8 s : 10.3 s, position accuracy 65.8 %. FF A3C* seed 1: AUC 62.3, final 106.0; 4.2, 11.7, 48.6, 89.3, 99.3 and 107.5,
+  five times random at 0.84M and half scripted at 1.35M, no collapse (Nav A3C+D2 seed 1 fell to
+  random at 1.93M); tested (ff_a3c-clip-seed1/eval.json): goals 100/100, score 114.0, latency
+  6.56 s : 5.22 s, position accuracy 85.6 %. FF A3C* seed 0: AUC 23.4, final 76.9 (paper 79;
+  random 3.69, scripted 143.9); 3.2, 6.0, 10.7, 15.8, 37.8 and 66.0, five times random at 1.59M
+  and half scripted at 2.50M (Nav A3C+D2 seed 0: 0.84M and 2.43M), the entropy from 2.0 to 0.9
+  and the explained variance from 0.2 to 0.8; tested (ff_a3c-clip-seed0/eval.json; the references
+  of static_small-dmlab's test, random 3.63, scripted 144.9): goals 100/100, score 77.8 (paper
+  84), latency 9.68 s : 7.49 s (paper 8.8 s : 8.7 s; Nav A3C+D2 seed 0 5.0 s : 4.8 s), position
+  accuracy 87.4 % (paper 64.3). FF A3C* seed 1 was stopped at its start to test seed 0 and
   resumed from its checkpoint.
