@@ -17,4 +17,4 @@ command: >-
 seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
-  Not started: after the third seeds of Static 1's Nav A3C+D2 and FF A3C* (static_small-dmlab, static_small-clip-dmlab).
+  Running: Nav A3C+D2 seed 0, then FF A3C* seed 0, then seed 1 of each.

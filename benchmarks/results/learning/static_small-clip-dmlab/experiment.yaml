@@ -16,9 +16,12 @@ command: >-
 seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
-  No, not over both: mean AUC FF A3C* 42.8 (paper 41.3) > Nav A3C+D2 30.2 (104.3) > Nav A3C* 9.4
-  (60.1), so Nav A3C+D2's ratio to Nav A3C* is 3.2 (paper 1.74) but FF A3C* leads, its two seeds
-  (23.4, 62.3) on either side of Nav A3C+D2's (30.5, 29.8): a third seed of each is next. Nav A3C*
+  No, not over both: mean AUC FF A3C* 42.8 (paper 41.3) > Nav A3C+D2 27.9 over its three seeds
+  (104.3) > Nav A3C* 9.4 (60.1), so Nav A3C+D2's ratio to Nav A3C* is 3.0 (paper 1.74) but FF A3C*
+  leads. FF A3C*'s two seeds (23.4, 62.3) lay on either side of Nav A3C+D2's first two (30.5, 29.8);
+  Nav A3C+D2's third (23.3, static_small-dmlab) settles the order without a third of FF A3C*'s: to
+  bring FF A3C*'s mean over three seeds under 27.9, that seed's AUC would have to be below 3 x 27.89
+  - 85.68 = -2.0, under any policy's (random 3.69), so FF A3C* keeps two seeds. Nav A3C*
   seed 0: AUC 7.2, final 16.6, never five times random; 3.9, 6.4, 6.4, 7.6, 7.9 and 10.7 per
   episode over the six half-millions, the entropy from 1.8 to 1.5 and the explained variance at
   most 0.3 in any half-million (FF A3C*'s seeds 0.7 and 0.8 by their third); tested (nav_a3c-clip-seed0/eval.json):
