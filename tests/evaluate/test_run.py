@@ -61,6 +61,11 @@ def test_eval_json_holds_the_papers_metrics_consistently(evaluated) -> None:
     assert r["agent_steps_per_episode"] == pytest.approx(sum(steps) / len(steps))
     assert r["score"] == pytest.approx(sum(e["score"] for e in r["per_episode"]) / EPISODES)
     assert r["goals"] == sum(e["goals"] > 0 for e in r["per_episode"])
+    # tiny's goal is fixed at the junction: one goal square, holding every episode
+    assert all(e["goal_square"] == [5, 5] for e in r["per_episode"])
+    [square] = r["by_goal_square"]
+    assert square["goal_square"] == [5, 5] and square["episodes"] == EPISODES and square["found"] == r["goals"]
+    assert square["latency_first_s"] == r["latency_first_s"]
     assert r["decoder_train_episodes"] + r["decoder_test_episodes"] == EPISODES
     assert 0.0 <= r["position_accuracy"] <= 1.0 and r["position_classes"] == 25
     assert r["position_decoder"]["n_test"] == 40 * r["decoder_test_episodes"]

@@ -67,7 +67,7 @@ def arm_choice(layout: Layout, episodes: Sequence[Episode]) -> dict:
     corridor = corridor_row(layout)
     reason = None
     if corridor is None:
-        reason = (f"maze {layout.name!r} is not I-maze-shaped: its spawns do not all lie on one corridor row "
+        reason = (f"layout {layout.name!r} is not I-maze-shaped: its spawns do not all lie on one corridor row "
                   "with every goal candidate off it")
     elif any(e.goal_cell < 0 for e in episodes):
         reason = "an episode has no goal to choose an arm for"

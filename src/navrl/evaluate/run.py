@@ -31,6 +31,7 @@ from navrl.evaluate.arms import arm_choice
 from navrl.evaluate.config import EvalConfig, EvalError, PolicyMode, PositionLabels
 from navrl.evaluate.depth import depth_scores
 from navrl.evaluate.episodes import ENV_HZ, AgentActor, Episode, episode_seeds, record_episode
+from navrl.evaluate.goal_squares import by_goal_square, goal_square
 from navrl.evaluate.latency import episodes_summary
 from navrl.evaluate.loop_closure import loop_closure_scores
 from navrl.evaluate.position_decoding import DecoderResult, PositionDecoder, decode_positions, split_episodes
@@ -148,10 +149,11 @@ def depth_metrics(episodes: list[Episode]) -> dict:
     return out
 
 
-def per_episode(episodes: list[Episode]) -> list[dict]:
-    """Seed, score, steps, goal and fruit counts and goal times of each episode."""
-    return [{"seed": e.seed, "score": e.score, "agent_steps": len(e), "goals": len(e.goal_steps),
-             "fruit": int(e.fruit.sum()), "goal_times_s": e.goal_times_s.round(4).tolist()} for e in episodes]
+def per_episode(layout: Layout, episodes: list[Episode]) -> list[dict]:
+    """Seed, goal square, score, steps, goal and fruit counts and goal times of each episode."""
+    return [{"seed": e.seed, "goal_square": goal_square(layout, e), "score": e.score, "agent_steps": len(e),
+             "goals": len(e.goal_steps), "fruit": int(e.fruit.sum()),
+             "goal_times_s": e.goal_times_s.round(4).tolist()} for e in episodes]
 
 
 def _clean(x: Any) -> Any:
@@ -276,7 +278,8 @@ def measure(cfg: EvalConfig, agent: Agent, episodes: list[Episode], train_idx: l
     """
     result: dict[str, Any] = {"agent_steps_per_episode": float(np.mean([len(e) for e in episodes])),
                               **episodes_summary(episodes), **arm_choice(layout, episodes),
-                              "per_episode": per_episode(episodes)}
+                              "by_goal_square": by_goal_square(layout, episodes),
+                              "per_episode": per_episode(layout, episodes)}
     g_rows, g_cols = layout.position_grid
     n_classes = {"grid": g_rows * g_cols, "squares": layout.shape[0] * layout.shape[1]}
     decoded, decoder = position_decoding(episodes, train_idx, test_idx, cfg.position_labels,
