@@ -17,7 +17,16 @@ command: >-
 seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
-  Running (FF A3C* seed 0, then seed 1 of each). Nav A3C+D2 seed 0: AUC 27.9 (paper 71.1), final
-  54.2 (random 6.82, scripted 164.7); 10.5, 11.8, 19.4, 29.6, 42.5 and 51.2 per episode over the six
-  half-millions, five times random first at 1.21M agent steps and half of scripted at 2.18M, the
-  entropy from 1.5 to 0.7 and the explained variance from 0.1 to 0.6: still climbing at 3M.
+  On seed 0 of each, yes for the AUC (Nav A3C+D2 27.9 against FF A3C*'s 10.2; paper 71.1, 37.5);
+  seed 1 of each runs next. Nav A3C+D2 seed 0: final 54.2 (random 6.82, scripted 164.7); 10.5, 11.8,
+  19.4, 29.6, 42.5 and 51.2 per episode over the six half-millions, five times random first at 1.21M
+  agent steps and half of scripted at 2.18M, the entropy from 1.5 to 0.7 and the explained variance
+  from 0.1 to 0.6: still climbing at 3M; tested (nav_a3c_d2-seed0/eval.json; random 4.31, scripted
+  157.4 on the test seeds): goals 69/100, score 57.2, latency 8.66 s : 6.07 s (ratio 0.70; paper
+  14.0 s : 7.1 s), position accuracy 82.1 % (paper 85.5): every episode of the six goal squares in
+  the west and south found, 16 of the 47 of the five in the north and east. FF A3C* seed 0 does not
+  take off: AUC 10.2, final 10.9, 5.7, 7.7, 10.8, 11.5, 12.0 and 12.6 per episode over the
+  half-millions, never five times random (34.1), the entropy only from 2.0 to 1.7 and the explained
+  variance at most 0.3; tested (ff_a3c-clip-seed0/eval.json): goals 39/100, 0.56 goals and 3.1 fruit
+  per episode, score 9.6, latency 18.6 s : 16.4 s (paper 11.0 s : 9.9 s), position accuracy 45.7 %
+  from its conv features (paper 51.8). FF A3C* seed 0's eval ran beside Nav A3C+D2 seed 1's training.
