@@ -29,6 +29,7 @@ from matplotlib.lines import Line2D
 
 from navrl.envs.layout import Layout
 from navrl.evaluate.episodes import ENV_HZ, Episode
+from navrl.evaluate.goal_squares import goal_square
 from navrl.evaluate.loop_closure import FN, FP, TP, outcomes
 from navrl.train.atomic import atomic_write
 from navrl.evaluate.position_decoding import PositionDecoder, label_raster
@@ -98,13 +99,9 @@ def draw_segments(ax, episode: Episode, *, linewidth: float = 1.8) -> None:
                    zorder=8)
 
 
-def _goal_square(layout: Layout, episode: Episode) -> tuple[int, int] | None:
-    return None if episode.goal_cell < 0 else divmod(episode.goal_cell, layout.shape[1])
-
-
 def _mark_goal(ax, layout: Layout, episode: Episode) -> None:
     """Outline the goal's floor: its cell, or a small box on an opening between cells."""
-    square = _goal_square(layout, episode)
+    square = goal_square(layout, episode)
     if square is not None:
         x0, x1, y0, y1 = floor_rect(layout, *square)
         ax.add_patch(matplotlib.patches.Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False,

@@ -6,8 +6,8 @@ on the goals of one half of the maze and searches the other half in vain scores 
 same as one that finds every goal half the time. ``by_goal_square`` splits the test
 episodes by the square of their goal: per square (``[row, col]`` of the layout), the
 episodes that drew it, those that reached it at least once, the mean goal reaches per
-episode and the latency 1:>1 of :mod:`navrl.evaluate.latency` over its episodes. On a
-static maze it has one entry.
+episode and the latency 1:>1 over its episodes, all from
+:func:`navrl.evaluate.latency.episodes_summary`. On a static maze it has one entry.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from collections.abc import Sequence
 
 from navrl.envs.layout import Layout
 from navrl.evaluate.episodes import Episode
-from navrl.evaluate.latency import latency_summary
+from navrl.evaluate.latency import episodes_summary
 
 
 def goal_square(layout: Layout, episode: Episode) -> list[int] | None:
@@ -31,14 +31,9 @@ def by_goal_square(layout: Layout, episodes: Sequence[Episode]) -> list[dict]:
         if e.goal_cell >= 0:
             groups.setdefault(int(e.goal_cell), []).append(e)
     out = []
-    for cell, group in sorted(groups.items()):
-        latency = latency_summary([e.goal_times_s for e in group])
-        out.append({
-            "goal_square": goal_square(layout, group[0]),
-            "episodes": len(group),
-            "found": sum(len(e.goal_steps) > 0 for e in group),
-            "goals_per_episode": sum(len(e.goal_steps) for e in group) / len(group),
-            "latency_first_s": latency["latency_first_s"],
-            "latency_later_s": latency["latency_later_s"],
-        })
+    for _, group in sorted(groups.items()):
+        s = episodes_summary(group)
+        out.append({"goal_square": goal_square(layout, group[0]), "episodes": s["episodes"], "found": s["goals"],
+                    "goals_per_episode": s["goals_per_episode"], "latency_first_s": s["latency_first_s"],
+                    "latency_later_s": s["latency_later_s"]})
     return out
