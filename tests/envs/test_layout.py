@@ -239,6 +239,9 @@ def test_to_world_puts_the_top_row_at_high_y():
     assert layout.to_square(-3.0, 100.0) == (0, 0)  # clamped
     assert layout.to_square(100.0, -3.0) == (10, 10)
     assert layout.cell_index(2, 6) == 2 * 11 + 6
+    assert layout.square_of(layout.cell_index(2, 6)) == (2, 6)
+    rows, cols = layout.square_of(np.array([0, 28, 120]))
+    assert rows.tolist() == [0, 2, 10] and cols.tolist() == [0, 6, 10]
 
 
 @pytest.mark.parametrize("name", ["static_small", "static_large", "hidden_goal"])

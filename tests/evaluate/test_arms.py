@@ -41,7 +41,7 @@ def test_first_arm_of_each_segment(i_maze_layout, episode_factory) -> None:
     ep = episode_factory(i_maze_layout, np.concatenate([a, b]), goal_steps=[len(a) - 1, len(a) + len(b) - 1],
                          goal_square=NW_GOAL)
     # Segment 0 enters the south-west arm first, segment 1 the north-west; segment 2 is empty.
-    assert first_arms(ep, 5, 15)[:2] == [(False, False), (True, False)]
+    assert first_arms(ep, 5, i_maze_layout)[:2] == [(False, False), (True, False)]
 
 
 def test_an_agent_that_returns_enters_the_goals_arm_after_each_goal(i_maze_layout, episode_factory) -> None:

@@ -135,6 +135,10 @@ class Layout:
     def cell_index(self, row: int, col: int) -> int:
         return row * self.shape[1] + col
 
+    def square_of(self, index):
+        """``(row, col)`` of a ``cell_index`` (element-wise for an integer array), its inverse."""
+        return divmod(index, self.shape[1])
+
     def to_world(self, row: float, col: float) -> tuple[float, float]:
         """Centre of square ``(row, col)`` in world coordinates (cells)."""
         return self.geometry.centre(row, col)

@@ -51,9 +51,10 @@ def arm_of(row: int, col: int, corridor: int, n_cols: int) -> tuple[bool, bool]:
     return row < corridor, 2 * col > n_cols - 1
 
 
-def first_arms(episode: Episode, corridor: int, n_cols: int) -> list[tuple[bool, bool] | None]:
+def first_arms(episode: Episode, corridor: int, layout: Layout) -> list[tuple[bool, bool] | None]:
     """Per segment of ``episode``, the arm of the first square it reaches off the corridor row (None: never)."""
-    rows, cols = np.divmod(episode.cells, n_cols)
+    rows, cols = layout.square_of(np.asarray(episode.cells))
+    n_cols = layout.shape[1]
     starts = np.flatnonzero(episode.respawned)[1:]  # step 0 starts the first segment
     out: list[tuple[bool, bool] | None] = []
     for seg_rows, seg_cols in zip(np.split(rows, starts), np.split(cols, starts)):
@@ -77,8 +78,8 @@ def arm_choice(layout: Layout, episodes: Sequence[Episode]) -> dict:
     # hits[when][goal arm]: per segment, (entered the goal's arm first, turned to its side first)
     hits: dict[str, dict[tuple[bool, bool], list[tuple[bool, bool]]]] = {"first": {}, "later": {}}
     for e in episodes:
-        goal = arm_of(*divmod(e.goal_cell, n_cols), corridor, n_cols)
-        for k, arm in enumerate(first_arms(e, corridor, n_cols)):
+        goal = arm_of(*layout.square_of(e.goal_cell), corridor, n_cols)
+        for k, arm in enumerate(first_arms(e, corridor, layout)):
             if arm is not None:
                 hits["first" if k == 0 else "later"].setdefault(goal, []).append((arm == goal, arm[1] == goal[1]))
     out: dict = {}

@@ -21,7 +21,7 @@ from navrl.evaluate.latency import episodes_summary
 
 def goal_square(layout: Layout, episode: Episode) -> list[int] | None:
     """``[row, col]`` of the episode's goal; None for a maze without one."""
-    return None if episode.goal_cell < 0 else list(divmod(int(episode.goal_cell), layout.shape[1]))
+    return None if episode.goal_cell < 0 else list(layout.square_of(int(episode.goal_cell)))
 
 
 def by_goal_square(layout: Layout, episodes: Sequence[Episode]) -> list[dict]:

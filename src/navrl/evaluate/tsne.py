@@ -62,7 +62,7 @@ def save_tsne(path: str | Path, layout: Layout, episodes: list[Episode], *, poin
     ax = fig.add_axes((0.06, 0.06, 0.9, 0.84))
     cmap = matplotlib.colormaps["tab10"]
     for k, goal in enumerate(sorted(set(goals.tolist()))):
-        row, col = divmod(goal, layout.shape[1])
+        row, col = layout.square_of(goal)
         sel = goals == goal
         ax.scatter(xy[sel, 0], xy[sel, 1], s=6, color=cmap(k % 10), alpha=0.7,
                    label=f"goal at row {row}, col {col} ({int(sel.sum())} steps)")

@@ -89,7 +89,7 @@ class EvalVideoFrames:
         draw = ImageDraw.Draw(m)
         ep, mark = self.episode, self.mark
         if ep.goal_cell >= 0:
-            r, c = divmod(ep.goal_cell, self.layout.shape[1])
+            r, c = self.layout.square_of(ep.goal_cell)
             gx, gy = self._to_px(*self.layout.to_world(r, c))
             rad = mark * 0.35
             draw.ellipse([gx - rad, gy - rad, gx + rad, gy + rad], fill=_rgb255(GOAL_RGB), outline=(0, 0, 0))
