@@ -27,7 +27,7 @@ from navrl.report.beside import cell, maze_name, table1_beside_markdown, table2_
 from navrl.report.figures import maze_slug, save_figures
 from navrl.report.groups import group_runs
 from navrl.report.names import paper_name
-from navrl.report.paper import BUDGET_STEPS, TABLE1, paper_auc
+from navrl.report.paper import BUDGET_STEPS, MAZES, TABLE1, paper_auc
 from navrl.report.runs import load_runs
 from navrl.report.tables import markdown_table, table1_rows, table2_rows
 
@@ -118,12 +118,13 @@ def _readme_table(mazes: dict[str, dict[Path, dict]], groups, k: int) -> str:
         best = mine[0]
         paper = TABLE1.get((maze, best.agent))
         final = best.mean_score(k)
-        rows.append([maze_name(maze), aucs,
+        name = maze_name(maze) if maze in MAZES else f"{maze} (ours; not in the paper)"
+        rows.append([name, aucs,
                      cell(f"{final:.1f}", None if paper is None else f"{paper.score:.0f}"),
                      f"{100 * final / scripted:.0f} %",
                      f"{_seeds(mine)} x {max(d['steps'] for d in data) / 1e6:g}M agent steps"])
-    return markdown_table(["Maze", "Mean AUC per agent (paper's)", "First agent's final score (paper's)",
-                           "% of scripted", "Budget"], rows)
+    return markdown_table(["Maze", "Mean AUC per agent, highest first (paper's)",
+                           "Final score of the first agent (paper's)", "Its % of scripted", "Budget"], rows)
 
 
 def build(mazes: dict[str, dict[Path, dict]], *, figures: Path | None = None) -> tuple[str, str]:
