@@ -18,9 +18,13 @@ seeds: [0, 1]
 budget: 3000000 agent steps
 verdict: >-
   On seed 0 of each, yes for the AUC (Nav A3C+D2 27.9 against FF A3C*'s 10.2; paper 71.1, 37.5);
-  seed 1 of each runs next (Nav A3C+D2 seed 1 cut by a session's end at 1,780,640 agent steps,
-  11.8, 18.0, 35.3 and 36.7 per episode over its first half-millions; its checkpoint is carried in
-  git, so the command resumes it). Nav A3C+D2 seed 0: final 54.2 (random 6.82, scripted 164.7); 10.5, 11.8,
+  FF A3C* seed 1 runs next. Nav A3C+D2 seed 1: AUC 27.8, final 49.2; 11.8, 18.0, 35.3, 36.3, 19.2
+  and 46.2 per episode over the six half-millions, five times random first at 0.89M agent steps and
+  half of scripted at 2.85M; it held about 42 per episode from 1.6M to 1.97M, then fell to 5-13 over
+  2.15-2.35M (its entropy from 0.85 to 1.0-1.3, after gradient norms of 108-227 against the clip of
+  40 at 1.76-1.95M) and climbed back to 46 over the last half-million; it was cut by a session's end
+  at 1,780,640 agent steps and resumed from its checkpoint, 200k agent steps before the fall. Its
+  AUC is below seed 0's, so seed 0 stays the tested run. Nav A3C+D2 seed 0: final 54.2 (random 6.82, scripted 164.7); 10.5, 11.8,
   19.4, 29.6, 42.5 and 51.2 per episode over the six half-millions, five times random first at 1.21M
   agent steps and half of scripted at 2.18M, the entropy from 1.5 to 0.7 and the explained variance
   from 0.1 to 0.6: still climbing at 3M; tested (nav_a3c_d2-seed0/eval.json; random 4.31, scripted
