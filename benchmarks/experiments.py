@@ -1,7 +1,7 @@
-"""The lab record's index: one row per results directory, built from its ``experiment.yaml``.
+"""The lab record's index and records: one per results directory, built from its ``experiment.yaml``.
 
 ``python benchmarks/experiments.py [--check]`` reads ``experiment.yaml`` in every
-directory of ``benchmarks/results/learning/`` and rewrites the index of
+directory of ``benchmarks/results/learning/`` and rewrites the index and the records of
 ``docs/experiments.md`` (the part between its two ``index`` markers; the rest of the
 file is kept as written). ``--check`` writes nothing and exits 1 if a directory lacks
 its file, a file lacks a key, or the committed index is not what this command builds.
@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -73,18 +74,41 @@ def link(directory: Path, doc: Path = DOC) -> str:
     return f"[`{directory.name}`]({Path(os.path.relpath(directory, doc.parent)).as_posix()}/)"
 
 
+def anchor(name: str) -> str:
+    """The fragment GitHub gives the heading `` `name` `` (lower case; punctuation but ``-`` and ``_`` dropped)."""
+    return re.sub(r"[^\w\- ]", "", name.lower()).replace(" ", "-")
+
+
+def answer(verdict: str) -> str:
+    """The verdict's first sentence: the answer, without the measurements that follow it."""
+    return re.split(r"(?<=[.!?])\s+(?=[A-Z])", _cell(verdict), maxsplit=1)[0]
+
+
 def index(results: Path = RESULTS) -> str:
-    """The index as markdown: newest first, then by name."""
+    """The index (one row per directory: its question and answer), then each directory's whole record.
+
+    Newest first, then by name.
+    """
     rows = [(d, load(d)) for d in directories(results)]
     rows.sort(key=lambda row: (-int(row[1]["date"].replace("-", "")), row[0].name))
-    lines = ["", "", "| directory | date | world | question | changes | command | seeds | budget | verdict |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["", "", "| record | date | world | question | answer |", "|---|---|---|---|---|"]
     for directory, meta in rows:
-        command = f"`{_cell(meta['command'])}`" + (f"; compare: `{_cell(meta['compare'])}`" if "compare" in meta else "")
+        lines.append(f"| [`{directory.name}`](#{anchor(directory.name)}) | {meta['date']} | {WORLDS[meta['world']]} "
+                     f"| {_cell(meta['question'])} | {answer(meta['verdict'])} |")
+    lines += ["", "## Records", "",
+              "Each results directory's `experiment.yaml`, as written: what was asked, what differs from the "
+              "defaults of its day, the command that rebuilds it, and the verdict in full."]
+    for directory, meta in rows:
         seeds = ", ".join(str(s) for s in meta["seeds"])
-        lines.append(f"| {link(directory)} | {meta['date']} | {WORLDS[meta['world']]} | {_cell(meta['question'])} "
-                     f"| {_cell(meta['changes'])} | {command} | {seeds} | {_cell(meta['budget'])} "
-                     f"| {_cell(meta['verdict'])} |")
+        lines += ["", f"### `{directory.name}`", "",
+                  f"{link(directory).replace(f'[`{directory.name}`]', '[results]')} · {meta['date']} · "
+                  f"{WORLDS[meta['world']]} · seeds {seeds} · {_cell(meta['budget'])}", "",
+                  f"- **Question.** {_cell(meta['question'])}",
+                  f"- **Changes.** {_cell(meta['changes'])}",
+                  f"- **Command.** `{_cell(meta['command'])}`"]
+        if "compare" in meta:
+            lines.append(f"- **Compare.** `{_cell(meta['compare'])}`")
+        lines.append(f"- **Verdict.** {_cell(meta['verdict'])}")
     return "\n".join([*lines, "", ""])
 
 

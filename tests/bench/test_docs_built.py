@@ -48,7 +48,15 @@ def test_a_good_experiment_yaml_loads_with_its_values(experiments_script: Module
     meta = experiments_script.load(_write(tmp_path / "a", GOOD))
     assert (meta["date"], meta["world"], meta["seeds"]) == ("2026-12-21", "dmlab", [0, 1])
     built = experiments_script.index(tmp_path)
-    assert "| [`a`]" in built and "| 2026-12-21 | DeepMind Lab's scale | q? | none | `python x.py` | 0, 1 |" in built
+    assert "| [`a`](#a) | 2026-12-21 | DeepMind Lab's scale | q? | it learns |" in built  # the index row
+    assert "### `a`" in built and "- **Command.** `python x.py`" in built and "seeds 0, 1" in built  # its record
+
+
+def test_the_index_links_each_record_by_githubs_anchor_and_answers_with_the_verdicts_first_sentence(
+        experiments_script: ModuleType) -> None:
+    assert experiments_script.anchor("i_maze-s-lr2.4e-4-ent2.7e-3-c50") == "i_maze-s-lr24e-4-ent27e-3-c50"
+    verdict = "No: AUC 3.07 against 6.60 (random 2.87). The policy stayed near uniform."
+    assert experiments_script.answer(verdict) == "No: AUC 3.07 against 6.60 (random 2.87)."
 
 
 @pytest.mark.parametrize("text, names", [
