@@ -69,9 +69,9 @@ def _cell(text: object) -> str:
     return " ".join(str(text).split()).replace("|", "\\|")
 
 
-def link(directory: Path, doc: Path = DOC) -> str:
-    """A markdown link to a results directory from the folder of ``doc``."""
-    return f"[`{directory.name}`]({Path(os.path.relpath(directory, doc.parent)).as_posix()}/)"
+def link(directory: Path, doc: Path = DOC, text: str | None = None) -> str:
+    """A markdown link to a results directory from the folder of ``doc`` (its text: the directory's name)."""
+    return f"[{text or f'`{directory.name}`'}]({Path(os.path.relpath(directory, doc.parent)).as_posix()}/)"
 
 
 def anchor(name: str) -> str:
@@ -101,7 +101,7 @@ def index(results: Path = RESULTS) -> str:
     for directory, meta in rows:
         seeds = ", ".join(str(s) for s in meta["seeds"])
         lines += ["", f"### `{directory.name}`", "",
-                  f"{link(directory).replace(f'[`{directory.name}`]', '[results]')} · {meta['date']} · "
+                  f"{link(directory, text='results')} · {meta['date']} · "
                   f"{WORLDS[meta['world']]} · seeds {seeds} · {_cell(meta['budget'])}", "",
                   f"- **Question.** {_cell(meta['question'])}",
                   f"- **Changes.** {_cell(meta['changes'])}",
