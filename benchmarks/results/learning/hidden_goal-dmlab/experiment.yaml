@@ -1,8 +1,20 @@
 date: 2026-12-21
 world: dmlab
-question: Does Nav A3C+D2 take off sooner on hidden_goal on DeepMind Lab's scale than on the earlier world (hidden_goal-chunk40-envs4, seed 0 take-off 0.33M, AUC 27.3)?
+question: >-
+  Does Nav A3C+D2 take off sooner on hidden_goal on DeepMind Lab's scale than on the earlier world
+  (hidden_goal-chunk40-envs4, seed 0 take-off 0.33M, AUC 27.3)? And on a second seed (2026-12-25,
+  for the paper-tables protocol; seed 0 has no checkpoint), how does it test?
 changes: experiment=hidden_goal's trainer (trainer=batched, sync collector, chunks of 40 over 4 envs), 1M agent steps, on DeepMind Lab's scale (2026-12-21)
-command: python benchmarks/learning.py --maze hidden_goal --agents nav_a3c_d2 --steps 1000000 --seeds 0 --out benchmarks/results/learning/hidden_goal-dmlab trainer=batched trainer.collector=sync trainer.chunk_len=40 trainer.envs_per_worker=2
-seeds: [0]
+command: python benchmarks/learning.py --maze hidden_goal --agents nav_a3c_d2 --steps 1000000 --seeds 0,1 --out benchmarks/results/learning/hidden_goal-dmlab trainer=batched trainer.collector=sync trainer.chunk_len=40 trainer.envs_per_worker=2 && navrl-eval run_dir=benchmarks/results/learning/hidden_goal-dmlab/nav_a3c_d2-seed1 episodes=100 video=false human=null
+seeds: [0, 1]
 budget: 1000000 agent steps
-verdict: "Seed 0 takes off at 338k against 325k on the earlier world (the bar: 5 x random, 30.25 against 14.35) but reaches half of the scripted score sooner (512k against 638k); AUC 65.8 against 27.3, final 109.0 (80 % of scripted 137) against 54.6 (77 %); before_after.md"
+verdict: >-
+  Seed 0 takes off at 338k against 325k on the earlier world (the bar: 5 x random, 30.25 against
+  14.35) but reaches half of the scripted score sooner (512k against 638k); AUC 65.8 against 27.3,
+  final 109.0 (80 % of scripted 137) against 54.6 (77 %); before_after.md. Seed 1 learns sooner
+  still: take-off at 238k, half of scripted at 350k, AUC 80.0, final 117.9 (86 %), the entropy
+  from 1.38 to 0.67 over its two half-millions; mean AUC over the two seeds 72.9. Tested
+  (nav_a3c_d2-seed1/eval.json; random 5.94 and scripted 139.5 on the test seeds): goals 100/100,
+  11.9 goals per episode, score 121.5 (87 % of scripted), latency 2.66 s to the first goal and
+  2.36 s to later ones, position accuracy 81.0 %, depth accuracy 50.6 %. Seed 1 ran beside the test
+  suite for its first 175k agent steps.
