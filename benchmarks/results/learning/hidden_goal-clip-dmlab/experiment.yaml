@@ -3,13 +3,14 @@ world: dmlab
 question: >-
   Do the paper's clipped baselines (Nav A3C*, FF A3C*) take off sooner on hidden_goal on DeepMind
   Lab's scale than on the earlier world (hidden_goal-clip-chunk40-envs4, seed 0), and does the paper's
-  order with Nav A3C+D2 (hidden_goal-dmlab) hold on the new world?
+  order with Nav A3C+D2 (hidden_goal-dmlab) hold on the new world? And on second seeds (2026-12-25,
+  for the paper-tables protocol; seed 0 has no checkpoint), how do they test?
 changes: >-
   experiment=hidden_goal's trainer (trainer=batched, sync collector, chunks of 40 over 4 envs), rewards
   clipped (agent.options.reward_clip=true), 1M agent steps, on DeepMind Lab's scale; Nav A3C* and
-  FF A3C* seed 0
+  FF A3C* seed 0, Nav A3C* seed 1 (FF A3C* seed 1 to come)
 command: >-
-  python benchmarks/learning.py --maze hidden_goal --agents nav_a3c --steps 1000000 --seeds 0
+  python benchmarks/learning.py --maze hidden_goal --agents nav_a3c --steps 1000000 --seeds 0,1
   --out benchmarks/results/learning/hidden_goal-clip-dmlab trainer=batched trainer.collector=sync
   trainer.chunk_len=40 trainer.envs_per_worker=2 agent.options.reward_clip=true && python
   benchmarks/learning.py --maze hidden_goal --agents ff_a3c --steps 1000000 --seeds 0 --out
@@ -19,7 +20,7 @@ compare: >-
   python benchmarks/before_after.py benchmarks/results/learning/hidden_goal-clip-chunk40-envs4
   benchmarks/results/learning/hidden_goal-clip-dmlab --out
   benchmarks/results/learning/hidden_goal-clip-dmlab/before_after.md
-seeds: [0]
+seeds: [0, 1]
 budget: 1000000 agent steps
 verdict: >-
   Both baselines take off sooner than on the earlier world: Nav A3C* seed 0 at 250k against 525k
@@ -27,4 +28,9 @@ verdict: >-
   scripted 137, against 37.2), FF A3C* seed 0 at 312k against 638k (half scripted at 425k against
   never; AUC 74.3 against 10.6, final 109.0, 80 %, against 20.5) (before_after.md). On one seed each
   the paper's order does not hold on the new world: Nav A3C* 81.9 > FF A3C* 74.3 > Nav A3C+D2 65.8
-  (hidden_goal-dmlab).
+  (hidden_goal-dmlab). Nav A3C* seed 1: take-off at 250k, half of scripted at 362k, AUC 85.8,
+  final 137.3 (100 % of scripted); mean AUC over two seeds Nav A3C* 83.9 against Nav A3C+D2's 72.9
+  (65.8, 80.0), so on two seeds each the clipped LSTM agent leads hidden_goal on this world. Tested
+  (nav_a3c-clip-seed1/eval.json; random 5.94 and scripted 139.5 on the test seeds): goals 100/100,
+  13.7 goals per episode, score 139.8 (100 % of scripted), latency 2.06 s : 2.11 s, position
+  accuracy 76.6 %.
