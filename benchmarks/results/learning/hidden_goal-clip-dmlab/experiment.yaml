@@ -8,14 +8,15 @@ question: >-
 changes: >-
   experiment=hidden_goal's trainer (trainer=batched, sync collector, chunks of 40 over 4 envs), rewards
   clipped (agent.options.reward_clip=true), 1M agent steps, on DeepMind Lab's scale; Nav A3C* and
-  FF A3C* seed 0, Nav A3C* seed 1 (FF A3C* seed 1 to come)
+  FF A3C* seed 0, then seed 1 of each
 command: >-
   python benchmarks/learning.py --maze hidden_goal --agents nav_a3c --steps 1000000 --seeds 0,1
   --out benchmarks/results/learning/hidden_goal-clip-dmlab trainer=batched trainer.collector=sync
   trainer.chunk_len=40 trainer.envs_per_worker=2 agent.options.reward_clip=true && python
-  benchmarks/learning.py --maze hidden_goal --agents ff_a3c --steps 1000000 --seeds 0 --out
+  benchmarks/learning.py --maze hidden_goal --agents ff_a3c --steps 1000000 --seeds 0,1 --out
   benchmarks/results/learning/hidden_goal-clip-dmlab trainer=batched trainer.collector=sync
-  trainer.chunk_len=40 trainer.envs_per_worker=2 agent.options.reward_clip=true
+  trainer.chunk_len=40 trainer.envs_per_worker=2 agent.options.reward_clip=true && for r in nav_a3c-clip-seed1 ff_a3c-clip-seed1; do navrl-eval
+  run_dir=benchmarks/results/learning/hidden_goal-clip-dmlab/$r episodes=100 video=false human=null; done
 compare: >-
   python benchmarks/before_after.py benchmarks/results/learning/hidden_goal-clip-chunk40-envs4
   benchmarks/results/learning/hidden_goal-clip-dmlab --out
@@ -33,4 +34,12 @@ verdict: >-
   (65.8, 80.0), so on two seeds each the clipped LSTM agent leads hidden_goal on this world. Tested
   (nav_a3c-clip-seed1/eval.json; random 5.94 and scripted 139.5 on the test seeds): goals 100/100,
   13.7 goals per episode, score 139.8 (100 % of scripted), latency 2.06 s : 2.11 s, position
-  accuracy 76.6 %.
+  accuracy 76.6 %. FF A3C* seed 1 takes off later than seed 0: at 500k against 312k, half of scripted at 688k
+  against 425k, AUC 44.5, final 91.2 (67 % of scripted), 14.9 and 74.1 per episode over its two
+  half-millions, the entropy from 2.05 to 1.56 over its four quarter-millions, its gradient norm
+  (mean per quarter-million 12, 26, 53, 87) rising with the return but no update skipped; mean AUC
+  over two seeds FF A3C* 59.4 (74.3, 44.5), so on two seeds each the order is Nav A3C* 83.9 > Nav
+  A3C+D2 72.9 > FF A3C* 59.4: the memoryless agent last, as in the paper, the clipped LSTM agent
+  first. Tested (ff_a3c-clip-seed1/eval.json, Table 1's, seed 0 having no checkpoint): goals 100/100,
+  9.6 goals per episode, score 98.5 (71 % of scripted), latency 2.96 s : 2.90 s, position accuracy
+  75.1 % from its conv features.
