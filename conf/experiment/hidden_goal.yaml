@@ -1,6 +1,6 @@
 # @package _global_
 # hidden_goal: the trainer of the hidden_goal runs where the paper's order showed on the
-# earlier, thick-walled world (on DeepMind Lab's scale, two seeds each, Nav A3C* leads
+# earlier, thick-walled world (on DeepMind Lab's scale, three seeds each, Nav A3C* leads
 # and FF A3C* trails: benchmarks/results/learning/hidden_goal-clip-dmlab),
 # 1M agent steps with `trainer=batched` and chunks of 40 over 4 envs: the
 # defaults' 160 agent steps per update, the LSTMs trained through 40 steps instead of
