@@ -22,6 +22,6 @@ verdict: >-
   57.6 and 117.7 per episode over its two half-millions, AUC 87.6, final 125.5 (92 %); mean AUC
   over the three seeds 77.8 (65.8, 80.0, 87.6). Its gradient norm, like seed 1's, is far above the
   clip of 40 throughout (mean 351 over the first quarter-million, 935 over the last; every update
-  clipped, none skipped) and it holds its policy. Tested (nav_a3c_d2-seed2/eval.json, the best AUC,
+  clipped, none skipped) and it holds its policy under the annealed rate. Tested (nav_a3c_d2-seed2/eval.json, the best AUC,
   so Table 1's): goals 100/100, 12.0 goals per episode, score 123.3 (88 % of scripted), latency
   2.53 s : 2.36 s, position accuracy 83.0 %, depth accuracy 49.6 %.
