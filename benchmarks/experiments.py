@@ -71,7 +71,8 @@ def _cell(text: object) -> str:
 
 def link(directory: Path, doc: Path = DOC, text: str | None = None) -> str:
     """A markdown link to a results directory from the folder of ``doc`` (its text: the directory's name)."""
-    return f"[{text or f'`{directory.name}`'}]({Path(os.path.relpath(directory, doc.parent)).as_posix()}/)"
+    label = text or f"`{directory.name}`"
+    return f"[{label}]({Path(os.path.relpath(directory, doc.parent)).as_posix()}/)"
 
 
 def anchor(name: str) -> str:
