@@ -173,7 +173,10 @@ def build(mazes: dict[str, dict[Path, dict]], *, figures: Path | None = None) ->
         *figure_lines,
         "## Rebuild",
         "",
-        "Each results directory, then these tables and figures (`python benchmarks/results_doc.py`):",
+        "Each results directory, then these tables and figures (`python benchmarks/results_doc.py`). "
+        "Every run here started from PyTorch's default initialisation, and `trainer=batched`'s entropy "
+        "bonus was 1e-2 (since 2026-12-25: `orthogonal` and 3e-2, docs/training.md): to repeat a command, "
+        "add `agent.options.init=torch` and, where it leaves the bonus at the trainer's, `loss.entropy_coeff=1e-2`.",
         "",
         *commands,
         "",

@@ -15,3 +15,8 @@ trainer:
   chunk_len: 40          # batched: 10
   envs_per_worker: 2     # batched: 8; 2 workers x 2 envs x 40 steps = 160 agent steps per update
   collector: sync        # batched: async; on-policy and repeatable, as the runs were
+loss:
+  entropy_coeff: 1e-2    # batched: 3e-2 since 2026-12-25; the runs had 1e-2
+agent:
+  options:
+    init: torch          # the runs' initialisation (the default is orthogonal since 2026-12-25)

@@ -13,4 +13,7 @@ trainer:
   total_steps: 3000000
   anneal_lr: false       # batched anneals to 0 by default; held constant here
 loss:
-  entropy_coeff: 3e-3    # batched: 1e-2, which held the policy near uniform on static_small
+  entropy_coeff: 3e-3    # batched: 3e-2 (1e-2 when these runs were made), which held the policy near uniform on static_small
+agent:
+  options:
+    init: torch          # the runs' initialisation (the default is orthogonal since 2026-12-25)

@@ -18,13 +18,15 @@ trainer:
   loss_scale: chunk_sum  # sum the loss over the chunk's steps, as A3C does
   num_workers: 2         # collector processes; null = CPU count
   envs_per_worker: 8     # rows = num_workers x envs_per_worker; one batched env (and policy call) per worker
-  collector: async       # async: collection overlaps the update (one update of lag); sync: on-policy, repeatable
+  collector: async       # async: collection overlaps the update (one chunk per worker; lag in summary.json); sync: on-policy, repeatable
   aux_update: joint      # joint: one step on RL + auxiliary losses; separate: a step each, own optimisers
   checkpoint_every: 25000
   log_every: 10
   device: cpu            # the learner: cpu, cuda, cuda:N or auto (CUDA when present); workers act on the CPU
 loss:
-  entropy_coeff: 1e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour;
+  entropy_coeff: 3e-2    # ours: with 5e-4 the policy collapsed onto a wall-pressing behaviour; with 1e-2
+                         # (the default until 2026-12-25) the first command learned on 8 of 10 seeds, with
+                         # 3e-2 on every one (docs/experiments.md#2026-12-25-the-first-command--why-seeds-fail-on-tiny-and-the-fix);
                          # on static_small 3e-3 (and anneal_lr: false) learned where 1e-2 did not, and did
                          # worse on tiny: experiment=static1 sets them
                          # (docs/experiments.md#2026-12-17-to-12-18-the-static-1-settings-on-tiny-and-hidden_goal)

@@ -18,6 +18,8 @@ DEPTH_IMAGE = "depth_image"  # float32 (H, W, 1) in [0, 1], planar depth / far r
 
 # Action and TorchRL's standard step keys.
 ACTION = "action"  # int64 (), index into navrl.envs.actions.ACTIONS
+WORKER = "worker"  # int64 (), the collector worker that delivered the step (the async batched trainer)
+POLICY_VERSION = "policy_version"  # int64 (), the learner's update count when the acting parameters were sent
 REWARD = "reward"
 DONE = "done"
 TERMINATED = "terminated"

@@ -32,7 +32,9 @@ def test_navrl_eval_writes_eval_json_and_prints_the_headline(tmp_path, trained_r
     _run(monkeypatch, f"run_dir={run}", "episodes=2", "policy=greedy", "video=false", "figures=false",
          "references=false", "maze_options.episode_steps=80")
     result = json.loads((run / "eval.json").read_text())
-    assert result["episodes"] == 2 and result["policy"] == "greedy" and result["agent_steps_per_episode"] == 20
+    assert result["episodes"] == 2 and result["policy"] == "greedy"
+    # 80 env steps at an action repeat of 4; a goal's respawn ends its action early, so an episode may take more.
+    assert 20 <= result["agent_steps_per_episode"] < 25
     assert result["maze_options"]["episode_steps"] == 80
     out = capsys.readouterr().out
     assert "navrl-eval: score" in out and "goals " in out and str(run / "eval.json") in out

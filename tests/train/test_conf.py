@@ -42,7 +42,7 @@ def _check_pair(maze: str, agent: str) -> None:
     cfg = _train_config([f"maze={maze}", f"agent={agent}", "trainer=a3c"])
     assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == (maze, agent, "a3c")
     assert cfg.maze.kwargs()["width"] == 84 and "episode_steps" not in cfg.maze.kwargs()
-    assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False, "reward_scale": None}
+    assert cfg.agent.options == {"lstm1_size": 64, "reward_clip": False, "reward_scale": None, "init": "orthogonal"}
 
 
 @pytest.mark.parametrize("maze", maze_names())
@@ -76,7 +76,8 @@ def test_defaults_and_overrides(hydra_conf) -> None:
     assert cfg.maze.kwargs()["width"] == 32 and cfg.chunk_len == 10 and cfg.max_grad_norm == 40.0
     assert cfg.envs_per_worker == 8
     assert isinstance(cfg.lr, float) and cfg.rmsprop_eps == 1e-5 and cfg.optimizer == "adam"
-    assert cfg.loss["entropy_coeff"] == 1e-2  # set by the trainer group
+    assert cfg.loss["entropy_coeff"] == 3e-2  # set by the trainer group
+    assert cfg.agent.options["init"] == "orthogonal"
     assert _train_config([]).loss["beta_d2"] == 0.1  # the trainer's, not overridden by config.yaml's loss block
     a3c = _train_config(["trainer=a3c"])
     assert (a3c.chunk_len, a3c.lr, a3c.rmsprop_eps, a3c.num_workers) == (50, 2e-4, 0.1, None)
@@ -90,12 +91,13 @@ def test_experiment_static1_sets_what_learned_static_small(hydra_conf) -> None:
     cfg = _train_config(["experiment=static1"])
     assert (cfg.maze.name, cfg.agent.name, cfg.trainer) == ("static_small", "nav_a3c_d2", "batched")
     assert (cfg.total_steps, cfg.anneal_lr, cfg.loss["entropy_coeff"], cfg.loss["beta_d2"]) == (3_000_000, False, 3e-3, 0.1)
+    assert cfg.agent.options["init"] == "torch"  # as its runs were
     # the command line still wins, over the experiment's values and its group choices
     nav = _train_config(["experiment=static1", "agent=nav_a3c", "trainer.total_steps=100", "maze=tiny"])
     assert (nav.maze.name, nav.agent.name, nav.total_steps, nav.loss["entropy_coeff"]) == ("tiny", "nav_a3c", 100, 3e-3)
     assert _train_config(["experiment=static1", "loss.entropy_coeff=1e-2"]).loss["entropy_coeff"] == 1e-2
     default = _train_config([])
-    assert (default.anneal_lr, default.loss["entropy_coeff"]) == (True, 1e-2)  # no experiment: batched's defaults
+    assert (default.anneal_lr, default.loss["entropy_coeff"]) == (True, 3e-2)  # no experiment: batched's defaults
 
 
 def test_experiment_hidden_goal_sets_chunks_of_40_at_the_defaults_update_size(hydra_conf) -> None:
@@ -103,9 +105,11 @@ def test_experiment_hidden_goal_sets_chunks_of_40_at_the_defaults_update_size(hy
     assert (cfg.maze.name, cfg.agent.name, cfg.trainer, cfg.collector) == ("hidden_goal", "nav_a3c_d2", "batched", "sync")
     assert (cfg.total_steps, cfg.chunk_len, cfg.num_workers, cfg.envs_per_worker) == (1_000_000, 40, 2, 2)
     assert cfg.chunk_len * cfg.num_workers * cfg.envs_per_worker == 160  # the defaults' agent steps per update
-    assert (cfg.anneal_lr, cfg.loss["entropy_coeff"], cfg.loss["beta_d2"]) == (True, 1e-2, 0.1)  # batched's
+    assert (cfg.anneal_lr, cfg.loss["entropy_coeff"], cfg.loss["beta_d2"]) == (True, 1e-2, 0.1)  # as its runs were
+    assert cfg.agent.options["init"] == "torch"
     clipped = _train_config(["experiment=hidden_goal", "agent=ff_a3c", "agent.options.reward_clip=true"])
     assert (clipped.agent.name, clipped.agent.options["reward_clip"], clipped.chunk_len) == ("ff_a3c", True, 40)
+    assert clipped.agent.options["init"] == "torch"  # the experiment's, over any agent's
 
 
 def test_wrong_group_value_lists_choices(hydra_conf) -> None:

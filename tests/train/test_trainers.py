@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 import torch
 
+from navrl import keys
 from navrl.train import TrainConfig, load_checkpoint, train
 from navrl.train.batched import make_collector
 from navrl.train.checkpoint import checkpoint_path
@@ -193,29 +194,21 @@ def test_separate_auxiliary_updates_keep_two_optimisers_and_resume(tmp_path) -> 
 def test_async_collection_updates_on_every_workers_rows(tmp_path, monkeypatch) -> None:
     import navrl.train.batched as batched
 
-    shapes = []
+    shapes, workers = [], []
     update = batched._update
 
     def recording(run, cfg, data, *args):
         shapes.append(tuple(data.shape))
+        workers.append(data.get(keys.WORKER)[:, 0].tolist())
         return update(run, cfg, data, *args)
 
     monkeypatch.setattr(batched, "_update", recording)
     summary = train(_config("batched", 240, optimizer="adam", collector="async"), tmp_path)
     # 2 workers x 2 envs: each update has 4 rows of 20 steps, from two deliveries.
     assert shapes and set(shapes) == {(4, 20)}
+    assert all(w == [0, 0, 1, 1] for w in workers)  # each update: one chunk of each worker
     assert summary["agent_steps"] == 80 * len(shapes) >= 240 and summary["updates"] == len(shapes)
+    # One chunk from each worker an update; the steps' policy versions reached the learner.
+    assert summary["chunks_learned"] == 2 * len(shapes)
+    assert 0 <= summary["policy_lag_mean"] <= summary["policy_lag_max"] <= summary["updates"]
     # An async run's resume: tests/train/test_cli.py::test_navrl_train_runs_and_resumes (trainer=batched is async).
-
-
-def test_batches_merge_deliveries_in_order() -> None:
-    from navrl.train.batched import _batches
-    from tensordict import TensorDict
-
-    yields = [TensorDict({"x": torch.arange(6) + 10 * i}, [6]) for i in range(5)]
-    merged = list(_batches(iter(yields), 3, 2))
-    assert len(merged) == 2  # the fifth delivery waits for a partner
-    assert merged[0]["x"].tolist() == [[0, 1, 2], [3, 4, 5], [10, 11, 12], [13, 14, 15]]
-    assert merged[1]["x"][0].tolist() == [20, 21, 22]
-    single = list(_batches(iter(yields[:2]), 3, 1))
-    assert [b.shape for b in single] == [torch.Size([2, 3])] * 2

@@ -55,7 +55,10 @@ class Actor(TensorDictModuleBase):
         if lstms:
             in_keys += [k for pair in self._state_keys for k in pair] + [keys.IS_INIT]
         self.in_keys = in_keys
-        self.out_keys = [keys.ACTION] + [("next", k) for pair in self._state_keys for k in pair]
+        self.out_keys = [keys.ACTION, keys.POLICY_VERSION] + [("next", k) for pair in self._state_keys for k in pair]
+        # The learner's update count when these parameters were sent (a trainer sets it; weight
+        # syncing carries buffers): each step records it, so the learner can measure its policy lag.
+        self.register_buffer("version", torch.zeros((), dtype=torch.long))
 
     def _step(self, lstm: nn.LSTM, x: torch.Tensor, h: torch.Tensor, c: torch.Tensor,
               reset: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -104,6 +107,7 @@ class Actor(TensorDictModuleBase):
             # state, without building the distribution (about 35 us a call here).
             action = torch.multinomial(torch.softmax(logits, -1), 1, True).squeeze(-1)
         tensordict.set(keys.ACTION, action.reshape(batch))
-        for key, value in zip(self.out_keys[1:], states):
+        tensordict.set(keys.POLICY_VERSION, self.version.expand(batch).clone())
+        for key, value in zip(self.out_keys[2:], states):
             tensordict.set(key, value.reshape(*batch, *value.shape[1:]))
         return tensordict

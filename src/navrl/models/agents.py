@@ -31,6 +31,7 @@ from navrl.models.actor import Actor
 from navrl.models.cores import make_lstm_core, make_nav_core
 from navrl.models.encoder import make_encoder
 from navrl.models.heads import DepthHead, LoopClosureHead, RewardPredictionHead
+from navrl.models.init import Init, init_parameters
 
 Core = Literal["ff", "lstm", "nav"]
 DepthLossKind = Literal["classification", "regression"]
@@ -56,6 +57,8 @@ class AgentConfig:
         reward_scale: multiply rewards by this factor in the A3C loss, before any
             clipping; the paper's earlier ("*") experiments drew it from {0.3, 0.5}
             (appendix B). ``None`` (the default) leaves them as they are.
+        init: ``"orthogonal"`` (:func:`~navrl.models.init.init_parameters`) or
+            ``"torch"`` (PyTorch's defaults, which every run before 2026-12-25 used).
     """
 
     core: Core
@@ -68,8 +71,12 @@ class AgentConfig:
     lstm1_size: int = 64
     reward_clip: bool = False
     reward_scale: float | None = None
+    init: Init = "orthogonal"
 
     def __post_init__(self) -> None:
+        if self.init not in ("orthogonal", "torch"):
+            raise ValueError(f"unknown init {self.init!r}; expected 'orthogonal' (the default) or 'torch' "
+                             f"(PyTorch's defaults, as runs before 2026-12-25 had)")
         if self.reward_scale is not None and not (isinstance(self.reward_scale, (int, float))
                                                   and self.reward_scale > 0):
             raise ValueError(f"reward_scale must be a positive number (the paper's 0.3 or 0.5) or None, "
@@ -87,6 +94,16 @@ class AgentConfig:
     def env_options(self) -> dict[str, Any]:
         """``make_env`` options the agent's inputs need: the depth image for RGBD."""
         return {"depth_image": True} if self.rgbd else {}
+
+
+#: AgentConfig fields that only draw an agent's starting weights: a checkpoint of the
+#: agent fits whatever they are, so resuming and loading ignore them.
+STARTING_ONLY = ("init",)
+
+
+def same_agent_fields(config: dict[str, Any]) -> dict[str, Any]:
+    """An ``AgentConfig`` as a dict, without the :data:`STARTING_ONLY` fields."""
+    return {k: v for k, v in config.items() if k not in STARTING_ONLY}
 
 
 #: The paper's agents. The reward-clipped "*" versions are the same configs with
@@ -278,17 +295,16 @@ def make_agent(name: str, env: Any, **overrides: Any) -> Agent:
             in_keys=[keys.FRAME_FEATURES],
             out_keys=[keys.PRED_REWARD],
         )
+    policy_head, value_head = nn.Linear(top_size, n_actions), nn.Linear(top_size, 1)
+    if config.init == "orthogonal":
+        init_parameters(encoder.module, core, policy_head, value_head, [h.module for h in heads.values()])
     return Agent(
         name,
         config,
         encoder,
         core,
-        policy_head=TensorDictModule(
-            nn.Linear(top_size, n_actions), in_keys=[top_key], out_keys=[keys.LOGITS]
-        ),
-        value_head=TensorDictModule(
-            nn.Linear(top_size, 1), in_keys=[top_key], out_keys=[keys.STATE_VALUE]
-        ),
+        policy_head=TensorDictModule(policy_head, in_keys=[top_key], out_keys=[keys.LOGITS]),
+        value_head=TensorDictModule(value_head, in_keys=[top_key], out_keys=[keys.STATE_VALUE]),
         heads=heads,
         action_spec=action_spec,
     )

@@ -14,11 +14,13 @@ optimiser's learning rate annealed linearly to zero.
 
 With ``collector="async"`` (TorchRL's ``MultiAsyncCollector``) each worker starts
 its next chunk as soon as it has delivered one, so collection runs while the
-learner updates. An update still takes ``num_workers`` deliveries (the same
-``[rows, chunk_len]`` batch as ``sync``). The workers apply new weights between two
-policy calls, so the chunks an update learns from were collected partly by the
-learner's current policy and partly by the one before it (one update of lag at
-most); ``sync`` chunks are all the current policy's.
+learner updates. An update takes one chunk from each worker (the same
+``[rows, chunk_len]`` batch as ``sync``; :class:`~navrl.train.deliveries.WorkerBatches`):
+a worker that delivers twice before the others has its older chunk replaced. The
+workers apply new weights between two policy calls, so the chunks an update learns
+from were collected partly by the learner's current policy and partly by earlier
+ones; ``summary.json`` gives the measured lag (``policy_lag_mean``, ``policy_lag_max``)
+and the chunks replaced. ``sync`` chunks are all the current policy's.
 
 With ``device`` other than the CPU the learner is a copy of the agent on that
 device: each batch moves there for the update, and the new parameters are copied
@@ -37,12 +39,13 @@ from pathlib import Path
 from typing import Any
 
 import torch
-from torchrl.collectors import MultiAsyncCollector, MultiSyncCollector
+from torchrl.collectors import MultiSyncCollector
 from torchrl.weight_update import SharedMemWeightSyncScheme
 
 from navrl.models import Agent
 from navrl.objectives import CompositeLoss, make_loss
 from navrl.train.config import TrainConfig
+from navrl.train.deliveries import WorkerBatches, WorkerTaggedCollector
 from navrl.train.optim import SharedRMSprop, SplitOptimizer, annealed_lr, set_lr
 from navrl.train.run import (
     Run,
@@ -79,14 +82,17 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     T = cfg.chunk_len
     scale = T if cfg.loss_scale == "chunk_sum" else 1
     params = [p for p in learner.parameters() if p.requires_grad]
+    workers = 1 if cfg.collector == "sync" else resolve_workers(cfg.num_workers)  # deliveries to a batch
     with run.stop:
         while not run.done and not run.stop.requested:
+            agent.actor.version.fill_(run.updates)
             collector = make_collector(cfg, agent, stream=run.stream)
             # TorchRL leaves the trainer cpu_count - workers threads (at least one). A sync
             # collector's workers wait while the learner updates, so the update may use every core.
             threads = (os.cpu_count() or 1) if cfg.collector == "sync" else torch.get_num_threads()
             try:
-                for data in _batches(collector, T, 1 if cfg.collector == "sync" else resolve_workers(cfg.num_workers)):
+                for data in WorkerBatches(collector, T, workers, run.deliveries):
+                    run.deliveries.add_lag(data, run.updates)
                     with _threads(threads):
                         _update(run, cfg, data.to(device), loss, optimizer, params, scale)
                     if run.done or run.stop.requested:
@@ -94,6 +100,7 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
                     if _a_worker_died(collector):  # else the weight update would wait for its acknowledgement
                         raise RuntimeError("a collector worker died")
                     copy_parameters(learner, agent)
+                    agent.actor.version.fill_(run.updates)
                     collector.update_policy_weights_()
                     run.maybe_checkpoint()
             except NonFiniteLossError:
@@ -112,16 +119,6 @@ def train_batched(cfg: TrainConfig, run_dir: str | Path) -> dict[str, Any]:
     if run.stop.requested:
         raise run.interrupted()
     return run.finish()
-
-
-def _batches(collector: Any, T: int, deliveries: int) -> Iterator[Any]:
-    """The collector's output as ``[rows, T]`` batches, ``deliveries`` of its yields to a batch."""
-    pending = []
-    for data in collector:
-        pending.append(data.reshape(-1, T))
-        if len(pending) == deliveries:
-            yield pending[0] if deliveries == 1 else torch.cat(pending, 0)
-            pending = []
 
 
 def _update(run: Run, cfg: TrainConfig, data: Any, loss: Any, optimizer: torch.optim.Optimizer,
@@ -226,7 +223,7 @@ def copy_parameters(source: torch.nn.Module, target: torch.nn.Module) -> None:
         targets[name].copy_(value)
 
 
-def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiSyncCollector | MultiAsyncCollector:
+def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiSyncCollector | WorkerTaggedCollector:
     """TorchRL's multi-process collector over ``num_workers`` x ``envs_per_worker`` training envs.
 
     A batch reshaped to ``[-1, cfg.chunk_len]`` is ``[rows, T]``: one row per env,
@@ -245,7 +242,7 @@ def make_collector(cfg: TrainConfig, agent: Agent, *, stream: int = 0) -> MultiS
         for w in range(workers)
     ]
     sync = cfg.collector == "sync"
-    collector_cls = MultiSyncCollector if sync else MultiAsyncCollector
+    collector_cls = MultiSyncCollector if sync else WorkerTaggedCollector
     kwargs: dict[str, Any] = {"cat_results": "stack"} if sync else {}
     collector = collector_cls(
         env_fns,

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from navrl.models.agents import same_agent_fields
 from navrl.train.atomic import atomic_write
 
 logger = logging.getLogger(__name__)
@@ -124,7 +125,7 @@ def load_checkpoint(path: str | Path, *, agent: torch.nn.Module | None = None) -
         config_obj = getattr(agent, "config", None)
         config = dataclasses.asdict(config_obj) if dataclasses.is_dataclass(config_obj) else {}
         saved = with_defaults(payload["agent_config"], type(config_obj)) if config else payload["agent_config"]
-        if payload["agent"] != name or _normalise(saved) != _normalise(config):
+        if payload["agent"] != name or _normalise(same_agent_fields(saved)) != _normalise(same_agent_fields(config)):
             raise CheckpointError(
                 f"{path} was written for agent {payload['agent']!r} ({payload['agent_config']}), "
                 f"not {name!r} ({config}); use another run directory or the same agent"

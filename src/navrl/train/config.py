@@ -74,8 +74,8 @@ class TrainConfig:
         optimizer: ``"rmsprop"`` (A3C's shared RMSProp) or ``"adam"`` (torch's Adam,
             batched only; ``rmsprop_eps`` is then Adam's epsilon).
         collector: ``"sync"`` (``MultiSyncCollector``, on-policy) or ``"async"``
-            (``MultiAsyncCollector``: collection overlaps the update, with one update
-            of policy lag at most; batched only).
+            (``MultiAsyncCollector``: collection overlaps the update, which takes one
+            chunk from each worker; the policy lag is in ``summary.json``; batched only).
         aux_update: ``"joint"`` steps the optimiser once on the sum of the RL and auxiliary
             losses; ``"separate"`` (batched only) takes one step on the RL loss and another,
             with an optimiser of its own, on the auxiliary losses, as the paper's workers

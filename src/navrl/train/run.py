@@ -28,7 +28,7 @@ from tqdm import tqdm
 import navrl
 from navrl.envs.registry import known_scores
 from navrl.models import Agent, make_agent
-from navrl.models.agents import agent_config
+from navrl.models.agents import agent_config, same_agent_fields
 from navrl.train.atomic import atomic_write_text, remove_stale_temporaries
 from navrl.train.checkpoint import (
     CheckpointError,
@@ -41,6 +41,7 @@ from navrl.train.checkpoint import (
 from navrl.train.config import CONFIG_FILE, TrainConfig
 from navrl.train.curve import CURVE_FILE, LearningCurve, summary_path, write_summary
 from navrl.train.curve_plot import plot_curve
+from navrl.train.deliveries import DeliveryStats
 from navrl.train.guard import NonFiniteGuard
 from navrl.train.signals import GracefulStop, TrainingInterrupted, prepare_worker_process
 
@@ -86,7 +87,7 @@ def _resolved(key: str, value: Any) -> Any:
     """A setting as it takes effect: an agent's full config, a maze without its ``null`` (default) options."""
     try:
         if key == "agent":
-            return dataclasses.asdict(agent_config(value["name"], **(value.get("options") or {})))
+            return same_agent_fields(dataclasses.asdict(agent_config(value["name"], **(value.get("options") or {}))))
         if key == "maze":
             return {"name": value["name"], "options": {k: v for k, v in (value.get("options") or {}).items()
                                                        if v is not None}}
@@ -137,6 +138,7 @@ class Run:
         self.episodes = 0
         self.stream = 0  # how many times this run's envs were (re)started: resumes and worker restarts; seeds them
         self.worker_restarts = 0
+        self.deliveries = DeliveryStats()  # the batched trainer's chunks and policy lag
         self.guard = NonFiniteGuard(cfg.max_nonfinite_updates)
         self.stop = GracefulStop()
         self.wall_s = 0.0
@@ -173,6 +175,7 @@ class Run:
         self.stream = c.get("stream", 0) + 1
         self.worker_restarts = c.get("worker_restarts", 0)
         self.guard.skipped = c.get("skipped_updates", 0)
+        self.deliveries = DeliveryStats.from_counters(c)
         self.wall_s = float(payload["extra"].get("wall_s", 0.0))
         self._last_checkpoint = self.agent_steps
         self.curve.load_state_dict(payload["curve"])
@@ -260,7 +263,7 @@ class Run:
         self._last_checkpoint = self.agent_steps
         counters = {"agent_steps": self.agent_steps, "updates": self.updates, "episodes": self.episodes,
                     "stream": self.stream, "worker_restarts": self.worker_restarts,
-                    "skipped_updates": self.guard.skipped}
+                    "skipped_updates": self.guard.skipped, **self.deliveries.counters()}
         config = json.loads(json.dumps(self.cfg.to_dict(), default=str))
         return save_checkpoint(checkpoint_path(self.dir), agent=self.agent, optimizer=self.optimizer,
                                counters=counters, curve=self.curve.state_dict(),
@@ -305,7 +308,8 @@ class Run:
                                 wall_s=self.elapsed, trainer=self.trainer, agent=self.cfg.agent.name,
                                 maze=self.cfg.maze.name, updates=self.updates, episodes=self.episodes,
                                 skipped_updates=self.guard.skipped, worker_restarts=self.worker_restarts,
-                                random_score=random_score, scripted_score=scripted_score)
+                                random_score=random_score, scripted_score=scripted_score,
+                                **(self.deliveries.summary() if self.trainer == "batched" else {}))
         plot_curve(self.curve.points, self.dir / "curve.png", window=self.curve.window,
                    title=f"{self.cfg.agent.name} on {self.cfg.maze.name} ({self.trainer}, seed {self.cfg.seed})",
                    random_score=random_score, scripted_score=scripted_score)

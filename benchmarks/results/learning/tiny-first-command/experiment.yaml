@@ -1,8 +1,13 @@
-date: 2026-12-21
+date: 2026-12-25
 world: dmlab
-question: Does the README's first command learn on every seed, as a new user runs it (issue target - every final at least 4 x random)?
-changes: none; navrl-train with its defaults (Nav A3C+D2, tiny, trainer=batched with the async collector, 150k agent steps), seeds 0-4, on DeepMind Lab's scale
-command: for s in 0 1 2 3 4; do navrl-train seed=$s hydra.run.dir=benchmarks/results/learning/tiny-first-command/seed$s; done
-seeds: [0, 1, 2, 3, 4]
-budget: 150000 agent steps (4-6.5 minutes a run on 2 cores)
-verdict: Every seed learns - finals 67.3-90.0 per episode (6.7-9.0 x random's 10.0; scripted 140.0), AUC 40.1-69.7 (seedN/summary.json).
+question: Does the README's first command learn on every seed and every time, as a new user runs it (final at least 4 x random, 40)?
+changes: >-
+  none: navrl-train with the defaults of 2026-12-25 (Nav A3C+D2 with the orthogonal initialisation, tiny,
+  trainer=batched with the async collector taking one chunk from each worker, entropy bonus 3e-2, 150k agent
+  steps). Async seeds 0-9 were run as the screen of the bonus, before it became the default, with
+  loss.entropy_coeff=3e-2 on the command line: the same configuration (train_config.json).
+command: python benchmarks/first_command.py
+seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+budget: 150000 agent steps (3-4 minutes a run on 2 cores)
+verdict: >-
+  Yes: 17 of 17 runs learn, finals 43.3-85.4: async seeds 0-9 43.3-85.4, seed 0 three times 75.9, 81.6, 78.1, sync seeds 0-4 72.6-80.0. Every final is at least 4 x random (40); seed 7 is the lowest, on a plateau of 40-45 from 50k agent steps. Wall time 3.1-4.2 minutes on idle cores (sync seed 0 ran beside the test suite).

@@ -1,0 +1,2 @@
+- seed=6
+- progress=false

@@ -1,0 +1,2 @@
+- seed=7
+- progress=false

@@ -1,0 +1,2 @@
+- seed=8
+- progress=false

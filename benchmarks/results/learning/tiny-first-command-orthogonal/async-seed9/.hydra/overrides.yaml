@@ -1,0 +1,2 @@
+- seed=9
+- progress=false

@@ -1,0 +1,3 @@
+- seed=1
+- loss.entropy_coeff=3e-2
+- progress=false

@@ -1,0 +1,3 @@
+- seed=0
+- trainer.collector=sync
+- progress=false

@@ -1,0 +1,3 @@
+- seed=1
+- trainer.collector=sync
+- progress=false

@@ -1,0 +1,3 @@
+- seed=2
+- trainer.collector=sync
+- progress=false

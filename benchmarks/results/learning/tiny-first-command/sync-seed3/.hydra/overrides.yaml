@@ -1,0 +1,3 @@
+- seed=3
+- trainer.collector=sync
+- progress=false

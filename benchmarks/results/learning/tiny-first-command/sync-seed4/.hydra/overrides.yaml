@@ -1,0 +1,3 @@
+- seed=4
+- trainer.collector=sync
+- progress=false
