@@ -10,4 +10,4 @@ command: python benchmarks/first_command.py
 seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 budget: 150000 agent steps (3-4 minutes a run on 2 cores)
 verdict: >-
-  Yes: 17 of 17 runs learn, finals 43.3-85.4: async seeds 0-9 43.3-85.4, seed 0 three times 75.9, 81.6, 78.1, sync seeds 0-4 72.6-80.0. Every final is at least 4 x random (40); seed 7 is the lowest, on a plateau of 40-45 from 50k agent steps. Wall time 3.1-4.2 minutes on idle cores (sync seed 0 ran beside the test suite).
+  Yes: 17 of 17 runs learn, finals 43.3-85.4: async seeds 0-9 43.3-85.4, seed 0 three times 75.9, 81.6, 78.1, sync seeds 0-4 72.6-80.0. Every final is at least 4 x random (40); seed 7 is the lowest, on a plateau of 40-45 from 50k agent steps. Wall time 3.1-4.2 minutes on idle cores (sync seed 0 ran beside the test suite). A first run of target 3's slow checks, slow-learner-seed0 (python benchmarks/first_command.py --check slow-learner: 0.1 s added to every update, which raised the mean policy lag from 0.82-0.87 to 1.0), ended at 27.1: not learned, so timing may still decide; the other nine slow runs are to come.
