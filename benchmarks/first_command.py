@@ -169,6 +169,8 @@ def child(delay: str, overrides: list[str]) -> None:
     from navrl.cli.train import main
 
     kind, seconds = delay.split(":")
+    seed = next((int(o.split("=", 1)[1]) for o in overrides if o.startswith("seed=")), 0)
+    os.environ["NAVRL_DELAY"], os.environ["NAVRL_DELAY_SEED"] = delay, str(seed)
     if kind == "init_seed":
         build = batched.build_agent
 
@@ -181,12 +183,7 @@ def child(delay: str, overrides: list[str]) -> None:
                 torch.random.set_rng_state(state)
 
         batched.build_agent = build_agent
-        sys.argv = [sys.argv[0], *overrides]
-        main()
-        return
-    seed = next((int(o.split("=", 1)[1]) for o in overrides if o.startswith("seed=")), 0)
-    os.environ["NAVRL_DELAY"], os.environ["NAVRL_DELAY_SEED"] = delay, str(seed)
-    if kind == "learner":
+    elif kind == "learner":
         update = batched._update
 
         def slow_update(*args, **kwargs):

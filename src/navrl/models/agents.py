@@ -9,6 +9,7 @@ image size, depth-target shape and action count follow the env.
 from __future__ import annotations
 
 import dataclasses
+import typing
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -74,7 +75,7 @@ class AgentConfig:
     init: Init = "orthogonal"
 
     def __post_init__(self) -> None:
-        if self.init not in ("orthogonal", "torch"):
+        if self.init not in typing.get_args(Init):
             raise ValueError(f"unknown init {self.init!r}; expected 'orthogonal' (the default) or 'torch' "
                              f"(PyTorch's defaults, as runs before 2026-12-25 had)")
         if self.reward_scale is not None and not (isinstance(self.reward_scale, (int, float))

@@ -36,7 +36,8 @@ class DeliveryStats:
     """Counters over a run's learned chunks; whole numbers, so they ride in a checkpoint's counters.
 
     Attributes:
-        chunks: chunks learned from (one per worker and update with ``async``).
+        chunks: deliveries learned from: one per worker and update with ``async``, one per
+            update (every worker's chunk stacked) with ``sync``.
         chunks_replaced: chunks no update learned from: their worker delivered again first.
         lag_steps: agent steps whose policy version was read.
         lag_sum: the sum of their policy lags, in updates.
